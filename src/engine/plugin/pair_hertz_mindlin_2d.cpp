@@ -1,0 +1,366 @@
+/* pair_style hertz/mindlin/2d -- see pair_hertz_mindlin_2d.h for the law. */
+#include "pair_hertz_mindlin_2d.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+}
+
+PairHertzMindlin2D::PairHertzMindlin2D(LAMMPS *lmp) :
+    Pair(lmp), kn_(-1.0), kt_(-1.0), gamman_(0.0), gammat_(0.0), mu_(-1.0), model_(-1),
+    cap_total_(0), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
+    local_max_omega2_(0.0), local_max_overlap_(0.0), local_nonfinite_(0), idx_partner_(-1),
+    idx_shear_(-1), nmax_touched_(0), touched_(nullptr), fix_id_("HM2D_HISTORY")
+{
+  single_enable = 0;
+  restartinfo = 0;                 // the driver re-issues pair_style after read_restart
+  no_virial_fdotr_compute = 1;     // forces are not central: tally F (x) r per contact
+  finitecutflag = 1;
+  nextra = 2;
+  pvector = extra_;
+  extra_[0] = extra_[1] = 0.0;
+}
+
+PairHertzMindlin2D::~PairHertzMindlin2D()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+  memory->destroy(touched_);
+}
+
+void PairHertzMindlin2D::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "hm2d:setflag");
+  memory->create(cutsq, n, n, "hm2d:cutsq");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = 0;
+}
+
+/* pair_style hertz/mindlin/2d kn K kt K gamma_n G gamma_t G mu MU model A|B
+ *            [cap elastic|total] [steps_per_collision N] [max_overlap X]
+ *            [check_every N]
+ * Issuing it again with the same style only changes the settings: the contact
+ * history is kept (used by the friction-switch protocol). */
+void PairHertzMindlin2D::settings(int narg, char **arg)
+{
+  if (narg % 2 != 0) error->all(FLERR, "pair_style hertz/mindlin/2d: keywords come in key/value pairs");
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    const char *val = arg[iarg + 1];
+    if (key == "kn") kn_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "kt") kt_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "gamma_n") gamman_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "gamma_t") gammat_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "mu") mu_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "model") {
+      const std::string m = val;
+      if (m == "A") model_ = 0;
+      else if (m == "B") model_ = 1;
+      else error->all(FLERR, "pair_style hertz/mindlin/2d: unknown model '{}' (expected A or B)", m);
+    } else if (key == "cap") {
+      const std::string c = val;
+      if (c == "elastic") cap_total_ = 0;
+      else if (c == "total") cap_total_ = 1;
+      else error->all(FLERR, "pair_style hertz/mindlin/2d: cap must be 'elastic' or 'total', not '{}'", c);
+    } else if (key == "steps_per_collision") steps_per_collision_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "max_overlap") max_overlap_ = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "check_every") check_every_ = utils::inumeric(FLERR, val, false, lmp);
+    else error->all(FLERR, "pair_style hertz/mindlin/2d: unknown keyword '{}'", key);
+  }
+  if (kn_ <= 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: kn must be given and > 0");
+  if (kt_ <= 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: kt must be given and > 0");
+  if (gamman_ < 0.0 || gammat_ < 0.0)
+    error->all(FLERR, "pair_style hertz/mindlin/2d: gamma_n and gamma_t must be >= 0");
+  if (mu_ < 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: mu must be given and >= 0 (got {})", mu_);
+  if (model_ < 0) error->all(FLERR, "pair_style hertz/mindlin/2d: model must be given (A or B)");
+  if (steps_per_collision_ <= 0.0 || max_overlap_ <= 0.0 || check_every_ < 1)
+    error->all(FLERR, "pair_style hertz/mindlin/2d: steps_per_collision, max_overlap, check_every must be > 0");
+}
+
+void PairHertzMindlin2D::coeff(int narg, char **arg)
+{
+  if (narg != 2) error->all(FLERR, "pair_coeff for hertz/mindlin/2d takes only the two type ranges");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) setflag[i][j] = 1;
+}
+
+void PairHertzMindlin2D::init_style()
+{
+  if (domain->dimension != 2) error->all(FLERR, "pair_style hertz/mindlin/2d needs dimension 2");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair_style hertz/mindlin/2d needs atom_style sphere");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "pair_style hertz/mindlin/2d needs 'comm_modify vel yes'");
+  if (force->newton_pair)
+    error->all(FLERR, "pair_style hertz/mindlin/2d needs 'newton off': each rank updates the "
+                      "history of the grains it owns");
+  neighbor->add_request(this, NeighConst::REQ_SIZE);
+  locate_history();
+}
+
+// The history lives in two per-atom arrays of a `fix property/atom`, created
+// here on first use with a fixed ID so that read_restart can hand it back.
+void PairHertzMindlin2D::locate_history()
+{
+  int flag = 0, cols = 0;
+  idx_partner_ = atom->find_custom("hm2d_partner", flag, cols);
+  if (idx_partner_ < 0) {
+    modify->add_fix(fmt::format("{} all property/atom d2_hm2d_partner {} d2_hm2d_shear {} ghost no",
+                                fix_id_, MAXCONTACT, MAXCONTACT));
+    idx_partner_ = atom->find_custom("hm2d_partner", flag, cols);
+  }
+  if (flag != 1 || cols != MAXCONTACT)
+    error->all(FLERR, "hertz/mindlin/2d: per-atom array hm2d_partner has the wrong shape");
+  idx_shear_ = atom->find_custom("hm2d_shear", flag, cols);
+  if (idx_shear_ < 0 || flag != 1 || cols != MAXCONTACT)
+    error->all(FLERR, "hertz/mindlin/2d: per-atom array hm2d_shear is missing or has the wrong shape");
+}
+
+double PairHertzMindlin2D::init_one(int, int)
+{
+  double maxrad = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) maxrad = MAX(maxrad, atom->radius[i]);
+  double all = 0.0;
+  MPI_Allreduce(&maxrad, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return 2.0 * all;
+}
+
+int PairHertzMindlin2D::find_slot(const double *partners, double tag)
+{
+  for (int k = 0; k < MAXCONTACT && partners[k] != 0.0; k++)
+    if (partners[k] == tag) return k;
+  return -1;
+}
+
+int PairHertzMindlin2D::new_slot(double *partners, double *shear, double tag)
+{
+  for (int k = 0; k < MAXCONTACT; k++)
+    if (partners[k] == 0.0) {
+      partners[k] = tag;
+      shear[k] = 0.0;
+      return k;
+    }
+  return -1;
+}
+
+void PairHertzMindlin2D::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+  const bool update_history = !update->setupflag;    // setup recomputes forces only
+  double **partner = atom->darray[idx_partner_];
+  double **shear = atom->darray[idx_shear_];
+
+  if (atom->nmax * MAXCONTACT > nmax_touched_) {
+    nmax_touched_ = atom->nmax * MAXCONTACT;
+    memory->destroy(touched_);
+    memory->create(touched_, nmax_touched_, "hm2d:touched");
+  }
+  std::memset(touched_, 0, sizeof(char) * nlocal * MAXCONTACT);
+
+  double ncontact = 0.0, nslide = 0.0;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // Evaluate every contact in the order of increasing tag, so that the two
+      // ranks that share a contact do exactly the same arithmetic.
+      const bool swapped = tag[i] > tag[j];
+      const int a = swapped ? j : i, b = swapped ? i : j;
+      const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1];
+      const double rsq = dx * dx + dy * dy;
+      const double radsum = radius[a] + radius[b];
+      if (rsq >= radsum * radsum) continue;    // not in contact (NaN falls through, flagged below)
+
+      const double r = std::sqrt(rsq);
+      const double nx = dx / r, ny = dy / r;    // n_ab = r_ab / |r_ab|
+      const double tx = -ny, ty = nx;           // t_ab = n_ab rotated by +pi/2
+      const double overlap = radsum - r;        // Delta^(n)
+      const double reff = radius[a] * radius[b] / radsum;
+      const double sq = std::sqrt(overlap * reff);
+      const double knc = kn_ * sq, ktc = kt_ * sq, gnc = gamman_ * sq, gtc = gammat_ * sq;
+
+      const double vx = v[a][0] - v[b][0], vy = v[a][1] - v[b][1];
+      const double vn = vx * nx + vy * ny;
+      const double vt = vx * tx + vy * ty - 0.5 * (omega[a][2] + omega[b][2]) * r;    // Eq. (rotation)
+
+      const double fn_el = knc * overlap;
+      const double fn = fn_el - 0.5 * gnc * vn;
+      const double cap = mu_ * MAX(cap_total_ ? fn : fn_el, 0.0);
+
+      // tangential history, read from the local grain's store
+      const int islot = find_slot(partner[i], (double) tag[j]);
+      double s = islot >= 0 ? shear[i][islot] : 0.0;
+      if (update_history) s += vt * dt;
+
+      double fs;
+      bool sliding = false;
+      if (model_ == 0) {    // model A: abrupt Coulomb limit
+        fs = -ktc * s - 0.5 * gtc * vt;
+        if (std::fabs(fs) > cap) {
+          fs = std::copysign(cap, fs);
+          s = -fs / ktc;    // spring force equals the cap
+          sliding = true;
+        }
+      } else {    // model B: Eq. (Ft), |F_t| reaches cap at |s| = t* = cap / k_t
+        const double tstar = cap / ktc;
+        double spring;
+        if (std::fabs(s) >= tstar) {
+          s = std::copysign(tstar, s);
+          spring = -std::copysign(cap, s);
+          sliding = true;
+        } else {
+          const double u = std::fabs(s) / tstar;
+          spring = -ktc * (1.0 + u - u * u) * s;
+        }
+        fs = spring - 0.5 * gtc * vt;
+        if (std::fabs(fs) > cap) {
+          fs = std::copysign(cap, fs);
+          sliding = true;
+        }
+      }
+
+      if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
+
+      // store the history in every local grain of the pair
+      const int ends[2] = {i, j};
+      for (int e = 0; e < 2; e++) {
+        const int g = ends[e];
+        if (g >= nlocal) continue;
+        const double other = (double) tag[ends[1 - e]];
+        int k = (e == 0) ? islot : find_slot(partner[g], other);
+        if (k < 0 && update_history) k = new_slot(partner[g], shear[g], other);
+        if (k < 0) {
+          if (update_history)
+            error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXCONTACT);
+          continue;
+        }
+        if (update_history) shear[g][k] = s;
+        touched_[g * MAXCONTACT + k] = 1;
+      }
+
+      const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // force on a from b
+      const double tau = -0.5 * r * fs;                              // Eq. (total), on both
+      if (a < nlocal) {
+        f[a][0] += fx;
+        f[a][1] += fy;
+        torque[a][2] += tau;
+      }
+      if (b < nlocal) {
+        f[b][0] -= fx;
+        f[b][1] -= fy;
+        torque[b][2] += tau;
+      }
+
+      // diagnostics: contact frequencies for the timestep check
+      const double inv_m = 1.0 / rmass[a] + 1.0 / rmass[b];
+      const double inv_i = 2.0 / (rmass[a] * radius[a] * radius[a]) + 2.0 / (rmass[b] * radius[b] * radius[b]);
+      double omega2 = 1.5 * knc * inv_m;    // d(F_n)/d(Delta) = 3/2 k_n
+      if (mu_ > 0.0) omega2 = MAX(omega2, (model_ == 1 ? 4.0 / 3.0 : 1.0) * ktc * (inv_m + 0.25 * r * r * inv_i));
+      local_max_omega2_ = MAX(local_max_omega2_, omega2);
+      local_max_overlap_ = MAX(local_max_overlap_, overlap / MIN(radius[a], radius[b]));
+      const double weight = (a < nlocal && b < nlocal) ? 1.0 : 0.5;
+      ncontact += weight;
+      if (sliding && mu_ > 0.0) nslide += weight;
+
+      if (evflag) {
+        double evdwl = 0.0;
+        if (eflag) {
+          evdwl = 0.4 * knc * overlap * overlap;    // Hertz: (2/5) k_n' sqrt(R) Delta^(5/2)
+          if (model_ == 0 || cap <= 0.0) evdwl += 0.5 * ktc * s * s;
+          else {
+            const double tstar = cap / ktc, as = std::fabs(s);
+            evdwl += ktc * (0.5 * s * s + as * s * s / (3.0 * tstar) - s * s * s * s / (4.0 * tstar * tstar));
+          }
+        }
+        ev_tally_xyz(a, b, nlocal, newton_pair, evdwl, 0.0, fx, fy, 0.0, dx, dy, 0.0);
+      }
+    }
+  }
+
+  // forget the contacts that were not seen this step (Delta^(t) restarts at 0)
+  for (int i = 0; i < nlocal; i++) {
+    double *p = partner[i], *sh = shear[i];
+    const char *seen = touched_ + i * MAXCONTACT;
+    int keep = 0;
+    for (int k = 0; k < MAXCONTACT && p[k] != 0.0; k++) {
+      if (!seen[k]) continue;
+      p[keep] = p[k];
+      sh[keep] = sh[k];
+      keep++;
+    }
+    for (int k = keep; k < MAXCONTACT && p[k] != 0.0; k++) p[k] = sh[k] = 0.0;
+  }
+
+  extra_[0] = ncontact;
+  extra_[1] = nslide;
+  if (update->setupflag || update->ntimestep % check_every_ == 0) stability_check();
+}
+
+// Every check_every steps: stop the run, on every rank with the same message,
+// if the timestep is too large for the stiffest contact, an overlap ran away,
+// or a force is not finite.
+void PairHertzMindlin2D::stability_check()
+{
+  double local[2] = {local_max_omega2_, local_max_overlap_}, global[2];
+  int nonfinite = 0;
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&local_nonfinite_, &nonfinite, 1, MPI_INT, MPI_MAX, world);
+  local_max_omega2_ = local_max_overlap_ = 0.0;
+  local_nonfinite_ = 0;
+
+  const double dt = update->dt;
+  if (nonfinite)
+    error->all(FLERR, "hertz/mindlin/2d: non-finite contact force at step {} (the run blew up; "
+                      "reduce the timestep or the compression rate)", update->ntimestep);
+  if (global[1] > max_overlap_)
+    error->all(FLERR, "hertz/mindlin/2d: runaway overlap at step {}: overlap / radius = {:.4g} > "
+                      "max_overlap = {:.4g}", update->ntimestep, global[1], max_overlap_);
+  if (global[0] > 0.0) {
+    const double tcoll = PI / std::sqrt(global[0]);    // Hertz collision time at the current overlaps
+    const double dt_safe = tcoll / steps_per_collision_;
+    if (dt > dt_safe)
+      error->all(FLERR, "hertz/mindlin/2d: timestep too large at step {}: dt = {:.4g} but the Hertz "
+                        "collision time at the current overlaps is {:.4g}, so with {} steps per "
+                        "collision dt must be <= {:.4g}", update->ntimestep, dt, tcoll,
+                 steps_per_collision_, dt_safe);
+  }
+}

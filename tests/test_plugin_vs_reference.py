@@ -1,0 +1,74 @@
+"""The C++ plugin's forces and torques against the independent NumPy reference."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from engine_helpers import lammps_with, law, random_overlapping_state
+
+from engine.contact_law import evaluate_contacts, find_overlapping_pairs, net_force_and_torque
+from engine.lammps_system import read_forces, read_state
+
+CASES = [("A", 1.0), ("B", 1.0), ("A", 0.0), ("B", 0.0), ("A", 0.3), ("B", 0.3)]
+
+
+def relative_error(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
+
+
+@pytest.mark.parametrize("model,mu", CASES)
+@pytest.mark.parametrize("cap", ["elastic", "total"])
+def test_setup_forces_match_reference(model, mu, cap):
+    """At the set-up of a run (history read, not advanced) forces agree to 1e-10."""
+    state = random_overlapping_state(seed=11)
+    contact_law = law(model, mu, cap)
+    lmp = lammps_with(state, contact_law)
+    lmp.command("run 0")
+    force, torque = read_forces(lmp)
+    lmp.close()
+
+    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    assert len(pairs) > 20
+    contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
+                                 state.box, state.pair_shear(pairs), contact_law)
+    if mu > 0:
+        assert contacts.sliding.any() and not contacts.sliding.all()
+    ref_force, ref_torque = net_force_and_torque(contacts, state.n_particles)
+    assert relative_error(force, ref_force) < 1e-10
+    if mu > 0:
+        assert relative_error(torque, ref_torque) < 1e-10
+    else:
+        assert np.all(torque == 0.0)
+
+
+@pytest.mark.parametrize("model,mu", CASES)
+def test_one_step_history_update_matches_reference(model, mu):
+    """After one MD step: the history advanced by Eq. (rotation) and the forces agree."""
+    state = random_overlapping_state(seed=5)
+    contact_law = law(model, mu)
+    dt = 1e-5
+    lmp = lammps_with(state, contact_law, timestep=dt)
+    lmp.command("run 1")
+    after = read_state(lmp)
+    force, torque = read_forces(lmp)
+    lmp.close()
+
+    # the plugin saw the step-1 positions with the half-step velocities of velocity Verlet
+    v_half = after.velocities - 0.5 * dt * force
+    inertia = 0.5 * after.radii**2
+    w_half = after.omegas - 0.5 * dt * torque / inertia
+    pairs_before = find_overlapping_pairs(state.positions, state.radii, state.box)
+    pairs = find_overlapping_pairs(after.positions, after.radii, after.box)
+    assert np.array_equal(pairs, pairs_before)  # no contact made or lost in one step
+    contacts = evaluate_contacts(pairs, after.positions, v_half, w_half, after.radii, after.box,
+                                 state.pair_shear(pairs), contact_law, dt=dt, update_history=True)
+    ref_force, ref_torque = net_force_and_torque(contacts, after.n_particles)
+    assert relative_error(force, ref_force) < 1e-10
+    if mu > 0:
+        assert relative_error(torque, ref_torque) < 1e-10
+        stored = after.pair_shear(pairs)
+        assert np.max(np.abs(stored - contacts.shear)) < 1e-10 * np.max(np.abs(contacts.shear))
+        # both grains of a contact keep the same history (to round-off: a contact across
+        # the periodic boundary is evaluated from two images)
+        mirrored = after.pair_shear(pairs[:, ::-1])
+        assert np.max(np.abs(mirrored - stored)) < 1e-14 * np.max(np.abs(stored))
