@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from engine_helpers import lammps_with, law, random_overlapping_state
 
 from engine.contact_law import evaluate_contacts, find_overlapping_pairs, net_force_and_torque
 from engine.lammps_system import read_forces, read_state
+from engine_helpers import lammps_with, law, random_overlapping_state
 
 CASES = [("A", 1.0), ("B", 1.0), ("A", 0.0), ("B", 0.0), ("A", 0.3), ("B", 0.3)]
 

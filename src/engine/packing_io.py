@@ -1,0 +1,96 @@
+"""The packing file: one netCDF file per packing (format in ``docs/packing-format.md``).
+
+Conventions of the paper: r_ij = r_i - r_j (minimum image), n_ij = r_ij/|r_ij|,
+t_ij = n_ij rotated by +pi/2, F_ij = force exerted by j on i.  Each contact is stored
+once, with contact_i < contact_j.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from . import __version__
+from .params import EngineParameters
+from .protocol import PackingResult
+
+LENGTH, FORCE, TIME = "length", "force", "time"  # the study's units (config/engine.yaml)
+
+
+def _var(dims, data, units: str, long_name: str) -> xr.Variable:
+    return xr.Variable(dims, np.asarray(data), attrs={"units": units, "long_name": long_name})
+
+
+def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) -> xr.Dataset:
+    """The packing as an xarray Dataset with the names of the packing-file format."""
+    state, contacts = result.state, result.contacts
+    p, c, xy = ("particle",), ("contact",), ("particle", "xy")
+    data = {
+        "position": _var(xy, state.positions, LENGTH, "particle position, wrapped into the cell"),
+        "radius": _var(p, state.radii, LENGTH, "particle radius"),
+        "velocity": _var(xy, state.velocities, f"{LENGTH}/{TIME}", "particle velocity"),
+        "angular_velocity": _var(p, state.omegas, f"1/{TIME}", "particle angular velocity (z)"),
+        "net_force": _var(xy, result.net_force, FORCE, "total contact force on the particle (residual)"),
+        "net_torque": _var(p, result.net_torque, f"{FORCE} {LENGTH}", "total contact torque on the particle (residual)"),
+        "contact_i": _var(c, contacts.i.astype(np.int64), "1", "0-based index of particle i"),
+        "contact_j": _var(c, contacts.j.astype(np.int64), "1", "0-based index of particle j (j > i)"),
+        "branch": _var(("contact", "xy"), contacts.branch, LENGTH, "branch vector r_ij = r_i - r_j (minimum image)"),
+        "force": _var(("contact", "xy"), contacts.force, FORCE, "contact force F_ij exerted by j on i (normal + tangential)"),
+        "overlap": _var(c, contacts.overlap, LENGTH, "normal overlap Delta^(n) = R_i + R_j - |r_ij|"),
+        "tangential_displacement": _var(c, contacts.shear, LENGTH, "elastic tangential displacement Delta^(t), Eq. (rotation)"),
+    }
+    attrs: dict[str, Any] = {
+        "title": "Jammed frictional disk packing (Lemaitre et al., PRB 103, 054110)",
+        "box_length_x": float(state.box[0]),
+        "box_length_y": float(state.box[1]),
+        "mu": float(params.mu),
+        "model": params.model,
+        "protocol": params.protocol,
+        "seed": int(seed),
+        "kn": float(params.kn),
+        "kt": float(params.kt),
+        "gamma_n": float(params.gamma_n),
+        "gamma_t": float(params.gamma_t),
+        "timestep": float(params.timestep),
+        "target_pressure": float(params.target_pressure),
+        "pressure": float(result.pressure),
+        "packing_fraction": float(result.packing_fraction),
+        "max_force_residual": float(result.max_force_residual),
+        "max_torque_residual": float(result.max_torque_residual),
+        "n_particles": int(state.n_particles),
+        "n_contacts": int(len(contacts.i)),
+        "compression_cycles": int(result.cycles),
+        "md_steps": int(result.steps),
+        "wall_seconds": float(result.wall_seconds),
+        "lammps_version": result.lammps_version,
+        "software_version": __version__,
+        "conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
+    }
+    attrs.update({f"engine_{k}": (v if not isinstance(v, bool) else int(v)) for k, v in params.as_dict().items()})
+    return xr.Dataset(data, coords={"xy": ["x", "y"]}, attrs=attrs)
+
+
+def write_atomically(dataset: xr.Dataset, path: Path) -> None:
+    """Write to a temporary file in the same folder and rename it into place, so that a
+    reader (or a resumed workflow) never sees a half-written packing."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        dataset.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def read_packing(path: Path) -> xr.Dataset:
+    """Open a packing file (loaded into memory, file closed)."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()

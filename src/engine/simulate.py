@@ -1,0 +1,93 @@
+"""Command line: make one jammed packing and write its netCDF file.
+
+    python -m engine.simulate --n-particles 1000 --seed 3 --out packing.nc \\
+        [--config study.yaml] [--set mu=0 --set model=B ...] [--checkpoint-dir DIR]
+
+Runs on MPI ranks too: ``mpiexec -n 4 python -m engine.simulate ...`` (rank 0 writes).
+Engine parameters come from ``config/engine.yaml``, updated by the ``engine:`` section
+of ``--config`` and then by ``--set``.  A killed run started again with the same
+arguments resumes from its checkpoint; the checkpoint is removed once the packing file
+is complete.  On any error the message names the cause, no packing file is written,
+and the exit status is 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .params import ConfigError, EngineParameters, engine_parameters
+
+
+def parse_value(text: str) -> Any:
+    return yaml.safe_load(text)
+
+
+def parameters_from_args(config: Path | None, settings: list[str]) -> EngineParameters:
+    overrides: dict[str, Any] = {}
+    if config is not None:
+        loaded = yaml.safe_load(Path(config).read_text()) or {}
+        overrides.update(loaded.get("engine", {}) or {})
+    for item in settings:
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
+        key, value = item.split("=", 1)
+        overrides[key.strip()] = parse_value(value)
+    return engine_parameters(overrides)
+
+
+def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Path,
+                 checkpoint_dir: Path | None = None, verbose: bool = True) -> None:
+    """Run the protocol and write the packing file ``out`` (rank 0)."""
+    from .packing_io import packing_dataset, write_atomically
+    from .protocol import JammingProtocol
+    from .runtime import start_lammps
+
+    lmp = start_lammps()
+    try:
+        rank = int(lmp.extract_setting("world_rank"))
+        result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose).run()
+        if rank == 0:
+            write_atomically(packing_dataset(result, params, seed), out)
+            if checkpoint_dir is not None:
+                shutil.rmtree(checkpoint_dir, ignore_errors=True)
+            if verbose:
+                print(f"wrote {out}: N = {n_particles}, phi = {result.packing_fraction:.5f}, "
+                      f"P = {result.pressure:.5g}, contacts = {len(result.contacts.i)}, force residual "
+                      f"{result.max_force_residual:.2g}, torque residual {result.max_torque_residual:.2g}, "
+                      f"{result.steps} steps in {result.wall_seconds:.1f} s", flush=True)
+    finally:
+        lmp.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--n-particles", type=int, required=True)
+    parser.add_argument("--seed", type=int, required=True)
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--config", type=Path, help="YAML file whose 'engine:' section overrides defaults")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--checkpoint-dir", type=Path)
+    parser.add_argument("--quiet", action="store_true")
+    args = parser.parse_args(argv)
+    try:
+        if args.n_particles < 2:
+            raise ConfigError(f"--n-particles {args.n_particles}: need at least 2 disks")
+        params = parameters_from_args(args.config, args.set)
+        make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet)
+    except Exception as error:  # one clear line, no traceback, no output file
+        message = str(error).strip().splitlines()
+        print(f"error: {message[0] if message else type(error).__name__}", file=sys.stderr)
+        for line in message[1:]:
+            print(f"       {line}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
