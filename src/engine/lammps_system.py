@@ -106,9 +106,15 @@ def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityCh
         lmp.command(f"set type {t} diameter {float(2.0 * radius)!r}")
     lmp.command("set type * mass 1.0")
     write_dynamic_state(lmp, state)
+    define_dynamics(lmp, law, checks, timestep, integrate_rotation)
+
+
+def define_dynamics(lmp, law: LawParameters, checks: StabilityChecks, timestep: float,
+                    integrate_rotation: bool = True) -> None:
+    """Contact law, neighbour lists, integrator and the computes the driver reads."""
     lmp.command(pair_style_command(law, checks))
     lmp.command("pair_coeff * *")
-    lmp.command("neighbor 0.1 bin")  # skin: 10% of the small diameter's scale
+    lmp.command("neighbor 0.1 bin")  # skin [length]: a tenth of the small diameter's scale
     lmp.command("neigh_modify delay 0 every 1 check yes")
     # nve/sphere with 'disc': moment of inertia m R^2 / 2; nve alone freezes rotation
     lmp.command("fix integrate all nve/sphere disc" if integrate_rotation else "fix integrate all nve")
@@ -116,6 +122,18 @@ def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityCh
     lmp.command(f"timestep {float(timestep)!r}")
     lmp.command("compute contacts all pair hertz/mindlin/2d")
     lmp.command("compute virial_pressure all pressure NULL virial")
+
+
+def restore_system(lmp, restart_file, law: LawParameters, checks: StabilityChecks, timestep: float) -> None:
+    """Read a LAMMPS restart file written from a system made by :func:`create_system`.
+
+    The contact histories come back with the ``fix property/atom`` that holds them,
+    which must be defined again, with the same ID, right after ``read_restart``."""
+    lmp.command(f"read_restart {restart_file}")
+    lmp.command(f"fix {HISTORY_FIX} all property/atom d2_hm2d_partner {MAXCONTACT} d2_hm2d_shear {MAXCONTACT} ghost no")
+    lmp.command("newton off")
+    lmp.command("comm_modify vel yes")
+    define_dynamics(lmp, law, checks, timestep)
 
 
 def write_dynamic_state(lmp, state: DiskState) -> None:

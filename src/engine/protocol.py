@@ -31,15 +31,7 @@ import numpy as np
 
 from .contact_law import Contacts, evaluate_contacts, find_overlapping_pairs
 from .initial_state import random_start
-from .lammps_system import (
-    HISTORY_FIX,
-    MAXCONTACT,
-    DiskState,
-    create_system,
-    pair_style_command,
-    read_forces,
-    read_state,
-)
+from .lammps_system import DiskState, create_system, pair_style_command, read_forces, read_state, restore_system
 from .params import EngineParameters
 
 
@@ -158,20 +150,7 @@ class JammingProtocol:
 
     def _restore(self, restart: Path, saved: dict) -> None:
         self.s = ProtocolState(**saved["state"])
-        self.lmp.command("newton off")
-        self.lmp.command(f"read_restart {restart}")
-        self.lmp.command(f"fix {HISTORY_FIX} all property/atom d2_hm2d_partner {MAXCONTACT} "
-                         f"d2_hm2d_shear {MAXCONTACT} ghost no")
-        self.lmp.command("comm_modify vel yes")
-        self.lmp.command(pair_style_command(self.p.law(self.s.mu_now), self.p.checks()))
-        self.lmp.command("pair_coeff * *")
-        self.lmp.command("neighbor 0.1 bin")
-        self.lmp.command("neigh_modify delay 0 every 1 check yes")
-        self.lmp.command("fix integrate all nve/sphere disc")
-        self.lmp.command("fix planar all enforce2d")
-        self.lmp.command(f"timestep {self.p.timestep!r}")
-        self.lmp.command("compute contacts all pair hertz/mindlin/2d")
-        self.lmp.command("compute virial_pressure all pressure NULL virial")
+        restore_system(self.lmp, restart, self.p.law(self.s.mu_now), self.p.checks(), self.p.timestep)
         self._define_monitors()
         radii = read_state(self.lmp).radii
         self._disk_area = float(np.pi * np.sum(radii**2))

@@ -1,0 +1,95 @@
+"""The history survives MPI decomposition, restart files and a killed protocol run."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from engine.contact_law import find_overlapping_pairs
+from engine.lammps_system import DiskState, read_forces, read_state, restore_system
+from engine.packing_io import read_packing
+from engine.runtime import start_lammps
+from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
+
+TESTS = Path(__file__).resolve().parent
+MPIEXEC = Path(sys.prefix) / "bin" / "mpiexec"
+
+
+def run_on_ranks(nprocs: int, out: Path) -> dict:
+    subprocess.run([str(MPIEXEC), "-n", str(nprocs), sys.executable, str(TESTS / "mpi_trajectory.py"), str(out)],
+                   check=True, cwd=TESTS, timeout=300)
+    return dict(np.load(out))
+
+
+def shear_by_pair(result: dict) -> np.ndarray:
+    state = DiskState(positions=result["positions"], radii=np.zeros(len(result["positions"])), box=(1.0, 1.0),
+                      partners=result["partners"], shear=result["shear"])
+    n = len(result["positions"])
+    pairs = np.array([(i, int(p) - 1) for i in range(n) for p in result["partners"][i] if p > 0])
+    return state.pair_shear(pairs)
+
+
+def test_one_rank_and_two_ranks_give_the_same_forces(tmp_path):
+    one = run_on_ranks(1, tmp_path / "one.npz")
+    two = run_on_ranks(2, tmp_path / "two.npz")
+    assert int(one["nprocs"]) == 1 and int(two["nprocs"]) == 2
+    scale = np.max(np.abs(one["force"]))
+    assert np.max(np.abs(one["force"] - two["force"])) < 1e-12 * scale
+    assert np.max(np.abs(one["torque"] - two["torque"])) < 1e-12 * np.max(np.abs(one["torque"]))
+    assert np.max(np.abs(shear_by_pair(one) - shear_by_pair(two))) < 1e-12 * np.max(np.abs(one["shear"]))
+
+
+def test_restart_file_continues_identically(tmp_path):
+    state = random_overlapping_state(seed=8, history_scale=0.01)
+    state.velocities *= 0.1
+    contact_law = law("A", mu=0.5)
+    restart = tmp_path / "state.restart"
+
+    lmp = lammps_with(state, contact_law, timestep=1e-5)
+    lmp.command("run 150")
+    lmp.command(f"write_restart {restart}")
+    lmp.command("run 150")
+    straight = read_state(lmp), read_forces(lmp)
+    lmp.close()
+
+    lmp = start_lammps()
+    restore_system(lmp, restart, contact_law, TEST_CHECKS, 1e-5)
+    before = read_state(lmp)
+    assert np.any(before.shear != 0)  # the histories came back from the restart file
+    lmp.command("run 150")
+    resumed = read_state(lmp), read_forces(lmp)
+    lmp.close()
+
+    pairs = find_overlapping_pairs(straight[0].positions, straight[0].radii, straight[0].box)
+    assert np.allclose(resumed[0].positions, straight[0].positions, rtol=0, atol=1e-13)
+    assert np.max(np.abs(resumed[0].pair_shear(pairs) - straight[0].pair_shear(pairs))) < 1e-14
+    assert np.max(np.abs(resumed[1][0] - straight[1][0])) < 1e-11 * np.max(np.abs(straight[1][0]))
+    assert np.max(np.abs(resumed[1][1] - straight[1][1])) < 1e-11 * np.max(np.abs(straight[1][1]))
+
+
+def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
+    out, ckpt = tmp_path / "packing.nc", tmp_path / "ckpt"
+    command = [sys.executable, "-m", "engine.simulate", "--n-particles", "64", "--seed", "5", "--out", str(out),
+               "--config", str(TESTS / "fast_engine.yaml"), "--checkpoint-dir", str(ckpt)]
+    first = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 120
+    while not (ckpt / "protocol.json").exists() and time.time() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)  # let it run a little past the checkpoint
+    first.send_signal(signal.SIGKILL)
+    first.wait()
+    assert (ckpt / "protocol.json").exists() and not out.exists()
+
+    second = subprocess.run(command, capture_output=True, text=True, timeout=300, env=os.environ)
+    assert second.returncode == 0, second.stderr
+    assert "resumed from checkpoint at cycle" in second.stdout
+    assert out.exists() and not ckpt.exists()
+    ds = read_packing(out)
+    assert ds.attrs["max_force_residual"] <= 1e-8
+    assert abs(ds.attrs["pressure"] / ds.attrs["target_pressure"] - 1) <= 0.05
