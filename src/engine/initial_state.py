@@ -56,3 +56,30 @@ def random_start(n_particles: int, radius_small: float, radius_large: float, pac
             raise ValueError(f"could not place disk {k} without overlap at packing fraction "
                              f"{packing_fraction}; use a more dilute start")
     return DiskState(positions=positions, radii=radii, box=(side, side))
+
+
+def validate_start(state: DiskState) -> None:
+    """Refuse a start that the protocol cannot begin from, naming the problem: positions
+    outside the cell [0, L_x) x [0, L_y), non-positive radii, or overlapping disks."""
+    from .contact_law import find_overlapping_pairs, minimum_image
+
+    lengths = np.asarray(state.box, dtype=float)
+    if not np.all(np.isfinite(state.positions)):
+        raise ValueError("start state: positions contain NaN or infinity")
+    if np.any(lengths <= 0):
+        raise ValueError(f"start state: box lengths {tuple(lengths)} must be positive")
+    if np.any(state.radii <= 0):
+        raise ValueError(f"start state: particle {int(np.argmin(state.radii))} has a non-positive radius")
+    outside = np.nonzero(np.any((state.positions < 0) | (state.positions >= lengths), axis=1))[0]
+    if outside.size:
+        k = int(outside[0])
+        x, y = (float(v) for v in state.positions[k])
+        raise ValueError(f"start state: particle {k} at ({x}, {y}) is outside the cell "
+                         f"[0, {lengths[0]}) x [0, {lengths[1]}) ({outside.size} particles outside)")
+    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    if len(pairs):
+        i, j = (int(v) for v in pairs[0])
+        d = minimum_image(state.positions[i] - state.positions[j], state.box)
+        overlap = state.radii[i] + state.radii[j] - float(np.hypot(*d))
+        raise ValueError(f"start state: particles {i} and {j} overlap by {overlap:.3g} "
+                         f"({len(pairs)} overlapping pairs); the protocol starts from a dilute state without overlaps")

@@ -100,6 +100,11 @@ def _check(name: str, value: Any, field: dataclasses.Field) -> Any:
             raise ConfigError(f"engine.{name} = {value!r}: expected one of {', '.join(_CHOICES[name])}")
         return value
     kind = int if field.type in (int, "int") else float
+    if isinstance(value, str):  # YAML 1.1 reads 1e-6 (no dot) as a string
+        try:
+            value = float(value)
+        except ValueError:
+            pass
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ConfigError(f"engine.{name} = {value!r}: expected a number")
     if kind is int and float(value) != int(value):

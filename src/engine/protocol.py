@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from .contact_law import Contacts, evaluate_contacts, find_overlapping_pairs
-from .initial_state import random_start
+from .initial_state import random_start, validate_start
 from .lammps_system import DiskState, create_system, pair_style_command, read_forces, read_state, restore_system
 from .params import EngineParameters
 
@@ -96,7 +96,11 @@ class JammingProtocol:
     """Runs the protocol for one packing; ``run()`` returns a :class:`PackingResult`."""
 
     def __init__(self, params: EngineParameters, n_particles: int, seed: int, lmp,
-                 checkpoint_dir: Path | None = None, verbose: bool = True):
+                 checkpoint_dir: Path | None = None, verbose: bool = True, start: DiskState | None = None):
+        if start is not None:
+            validate_start(start)
+            n_particles = start.n_particles
+        self.start = start
         self.p = params
         self.n = n_particles
         self.seed = seed
@@ -112,7 +116,11 @@ class JammingProtocol:
         """Hash of everything that determines the packing: a checkpoint is only resumed
         by the run it was written for."""
         text = json.dumps({"params": self.p.as_dict(), "n": self.n, "seed": self.seed}, sort_keys=True)
-        return hashlib.sha256(text.encode()).hexdigest()[:16]
+        digest = hashlib.sha256(text.encode())
+        if self.start is not None:
+            digest.update(np.ascontiguousarray(self.start.positions).tobytes())
+            digest.update(np.ascontiguousarray(self.start.radii).tobytes())
+        return digest.hexdigest()[:16]
 
     def _mu_initial(self) -> float:
         return 0.0 if self.p.protocol == "friction_switch" else self.p.mu
@@ -141,8 +149,8 @@ class JammingProtocol:
         return 0.25 * (self.p.radius_small**2 + self.p.radius_large**2)
 
     def _build(self) -> None:
-        state = random_start(self.n, self.p.radius_small, self.p.radius_large,
-                             self.p.initial_packing_fraction, self.seed)
+        state = self.start or random_start(self.n, self.p.radius_small, self.p.radius_large,
+                                           self.p.initial_packing_fraction, self.seed)
         self.s.mu_now = self._mu_initial()
         create_system(self.lmp, state, self.p.law(self.s.mu_now), self.p.checks(), self.p.timestep)
         self._define_monitors()

@@ -42,8 +42,11 @@ def parameters_from_args(config: Path | None, settings: list[str]) -> EnginePara
 
 
 def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Path,
-                 checkpoint_dir: Path | None = None, verbose: bool = True) -> None:
-    """Run the protocol and write the packing file ``out`` (rank 0)."""
+                 checkpoint_dir: Path | None = None, verbose: bool = True, start=None) -> None:
+    """Run the protocol and write the packing file ``out`` (rank 0).
+
+    ``start`` (a :class:`~engine.lammps_system.DiskState`) replaces the seeded random
+    start; it is validated first."""
     from .packing_io import packing_dataset, write_atomically
     from .protocol import JammingProtocol
     from .runtime import start_lammps
@@ -51,7 +54,7 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
     lmp = start_lammps()
     try:
         rank = int(lmp.extract_setting("world_rank"))
-        result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose).run()
+        result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose, start=start).run()
         if rank == 0:
             write_atomically(packing_dataset(result, params, seed), out)
             if checkpoint_dir is not None:

@@ -1,0 +1,78 @@
+"""Bad input stops with a message that names the problem, and leaves no packing file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from engine.lammps_system import DiskState
+from engine.params import ConfigError, engine_parameters
+from engine.simulate import main, make_packing, parameters_from_args
+
+FAST = Path(__file__).with_name("fast_engine.yaml")
+
+
+def run_cli(tmp_path, capsys, *settings: str) -> tuple[int, str, Path]:
+    out = tmp_path / "packing.nc"
+    args = ["--n-particles", "64", "--seed", "1", "--out", str(out), "--config", str(FAST), "--quiet"]
+    for item in settings:
+        args += ["--set", item]
+    status = main(args)
+    return status, capsys.readouterr().err, out
+
+
+def assert_no_output(folder: Path) -> None:
+    assert list(folder.iterdir()) == [], list(folder.iterdir())
+
+
+@pytest.mark.parametrize("setting,message", [
+    ("mu=-1", "engine.mu = -1.0: must be >= 0"),
+    ("model=C", "engine.model = 'C': expected one of A, B"),
+    ("timestep=0", "engine.timestep = 0.0: must be > 0"),
+    ("protocol=slow", "engine.protocol = 'slow'"),
+    ("stiffness=3", "engine.stiffness: unknown engine parameter"),
+    ("kn=abc", "engine.kn = 'abc': expected a number"),
+])
+def test_bad_parameters_are_refused_before_running(tmp_path, capsys, setting, message):
+    status, err, out = run_cli(tmp_path, capsys, setting)
+    assert status == 1
+    assert message in err
+    assert_no_output(tmp_path)
+
+
+def test_parameter_errors_name_the_key():
+    with pytest.raises(ConfigError, match="engine.initial_packing_fraction"):
+        engine_parameters({"initial_packing_fraction": 1.2})
+
+
+def test_too_large_timestep_stops_the_run_with_a_safe_value(tmp_path, capsys):
+    status, err, out = run_cli(tmp_path, capsys, "timestep=0.01")
+    assert status == 1
+    assert "timestep too large" in err and "dt must be <=" in err
+    assert_no_output(tmp_path)
+
+
+def test_a_run_that_blows_up_is_stopped(tmp_path, capsys):
+    # the timestep check switched off (steps_per_collision tiny): the dynamics explode
+    status, err, out = run_cli(tmp_path, capsys, "timestep=0.05", "steps_per_collision=1e-6")
+    assert status == 1
+    assert any(cause in err for cause in ("runaway overlap", "non-finite contact force", "Lost atoms"))
+    assert_no_output(tmp_path)
+
+
+def start_state(positions, box=(10.0, 10.0)) -> DiskState:
+    return DiskState(positions=np.array(positions, dtype=float), radii=np.array([0.35, 0.49, 0.35]), box=box)
+
+
+@pytest.mark.parametrize("positions,message", [
+    ([[1.0, 1.0], [1.5, 1.0], [5.0, 5.0]], "particles 0 and 1 overlap by"),
+    ([[1.0, 1.0], [3.0, 1.0], [10.5, 5.0]], "particle 2 at (10.5, 5.0) is outside the cell"),
+    ([[1.0, 1.0], [3.0, 1.0], [np.nan, 5.0]], "NaN"),
+])
+def test_bad_start_is_refused(tmp_path, positions, message):
+    params = parameters_from_args(FAST, [])
+    with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        make_packing(params, 3, 0, tmp_path / "packing.nc", start=start_state(positions), verbose=False)
+    assert_no_output(tmp_path)
