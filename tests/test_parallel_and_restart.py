@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from engine.contact_law import find_overlapping_pairs
-from engine.lammps_system import DiskState, read_forces, read_state, restore_system
+from engine.lammps_system import read_forces, read_state, restore_system
 from engine.packing_io import read_packing
 from engine.runtime import start_lammps
 from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
@@ -27,12 +27,10 @@ def run_on_ranks(nprocs: int, out: Path) -> dict:
     return dict(np.load(out))
 
 
-def shear_by_pair(result: dict) -> np.ndarray:
-    state = DiskState(positions=result["positions"], radii=np.zeros(len(result["positions"])), box=(1.0, 1.0),
-                      partners=result["partners"], shear=result["shear"])
-    n = len(result["positions"])
-    pairs = np.array([(i, int(p) - 1) for i in range(n) for p in result["partners"][i] if p > 0])
-    return state.pair_shear(pairs)
+def shear_by_pair(result: dict) -> dict[tuple[int, int], float]:
+    """Delta^(t) of every stored (grain, partner) entry, keyed by the 0-based pair."""
+    return {(i, int(p) - 1): float(result["shear"][i, k])
+            for i in range(len(result["partners"])) for k, p in enumerate(result["partners"][i]) if p > 0}
 
 
 def test_one_rank_and_two_ranks_give_the_same_forces(tmp_path):
@@ -42,7 +40,10 @@ def test_one_rank_and_two_ranks_give_the_same_forces(tmp_path):
     scale = np.max(np.abs(one["force"]))
     assert np.max(np.abs(one["force"] - two["force"])) < 1e-12 * scale
     assert np.max(np.abs(one["torque"] - two["torque"])) < 1e-12 * np.max(np.abs(one["torque"]))
-    assert np.max(np.abs(shear_by_pair(one) - shear_by_pair(two))) < 1e-12 * np.max(np.abs(one["shear"]))
+    histories_one, histories_two = shear_by_pair(one), shear_by_pair(two)
+    assert histories_one.keys() == histories_two.keys() and len(histories_one) > 100
+    difference = max(abs(histories_one[key] - histories_two[key]) for key in histories_one)
+    assert difference < 1e-12 * np.max(np.abs(one["shear"]))
 
 
 def test_restart_file_continues_identically(tmp_path):

@@ -61,7 +61,9 @@ class ProtocolState:
     cycle: int = 0
     steps: int = 0
     mu_now: float = 0.0
-    pressure_points: list = field(default_factory=list)  # [log strain, P] after each relaxation
+    branch_points: list = field(default_factory=list)  # [log strain, P] of jammed relaxed states since the last unjamming
+    step: float = 0.0  # current compression strain of a stage (0: not set yet)
+    last_strain: float = 0.0  # strain of the last stage
     log_strain: float = 0.0  # -ln(L / L_0) of the cell side
     switched_at_cycle: int = -1
     last_pressure: float = 0.0
@@ -233,6 +235,7 @@ class JammingProtocol:
             done += chunk
         self.lmp.command("unfix hm_deform")
         self.s.log_strain += strain
+        self.s.last_strain = strain
         return self._monitor()
 
     def _relaxed(self, m: Monitor, tolerance: float) -> bool:
@@ -254,29 +257,34 @@ class JammingProtocol:
         return m, steps
 
     def _next_strain(self) -> float:
-        """Strain of the next compression stage (negative: expansion).
+        """Strain of the next compression stage (negative: an expansion).
 
-        Far from the target, one stage is the paper's compression_steps at the
-        compression rate.  Once relaxed states above and below the target are known,
-        regula falsi on P^(2/3), which is linear in strain above jamming for Hertz
-        contacts (P ~ (phi - phi_J)^(3/2)), picks the strain; a chord from an unjammed
-        state lies above the curve, so it approaches the target from below."""
+        Below the target a stage compresses by ``step`` (initially the paper's
+        compression_steps at the compression rate), or less where the last two jammed
+        relaxed states predict the target closer: P^(2/3) is linear in strain above
+        jamming for Hertz contacts (P ~ (phi - phi_J)^(3/2)).  Above the target the
+        cell expands by the strain the same secant predicts (half the last stage
+        without one), and ``step`` is halved, so that the target is bracketed ever
+        more tightly from below."""
+        target, tol = self.p.target_pressure, self.p.pressure_tolerance
         cycle_strain = self.p.length_strain_per_step() * self.p.compression_steps
-        target = self.p.target_pressure
-        here = self.s.log_strain
-        points = self.s.pressure_points
-        highs = [pt for pt in points if pt[1] > target]
-        lows = [pt for pt in points if pt[1] <= target]
-        if not highs:
-            return cycle_strain
-        e_high, p_high = highs[-1]
-        below = [pt for pt in lows if pt[0] < e_high]
-        if not below:
-            return -cycle_strain
-        e_low, p_low = below[-1]
-        y_low, y_high, y_target = (p_low ** (2 / 3), p_high ** (2 / 3), target ** (2 / 3))
-        goal = e_low + (y_target - y_low) * (e_high - e_low) / (y_high - y_low)
-        return float(np.clip(goal - here, -cycle_strain, cycle_strain))
+        if self.s.step <= 0:
+            self.s.step = cycle_strain
+        pressure = self.s.last_pressure
+        points = self.s.branch_points
+        predicted = None
+        if len(points) >= 2:
+            (e1, p1), (e2, p2) = points[-2], points[-1]
+            slope = (p2 ** (2 / 3) - p1 ** (2 / 3)) / (e2 - e1) if e2 != e1 else 0.0
+            if slope > 0:
+                predicted = (target ** (2 / 3) - p2 ** (2 / 3)) / slope
+        if pressure > target * (1 + tol):
+            self.s.step *= 0.5
+            strain = predicted if predicted is not None and predicted < 0 else -0.5 * abs(self.s.last_strain)
+            return max(strain, -cycle_strain)
+        if predicted is not None and predicted > 0:
+            return min(predicted, self.s.step)
+        return self.s.step
 
     def _progress(self, stage: str, m: Monitor, seconds: float, steps: int) -> None:
         if self.verbose:
@@ -314,11 +322,14 @@ class JammingProtocol:
             self._progress("relax", m, time.perf_counter() - t, steps)
             jammed = m.pressure > self.p.jamming_pressure and m.residual < self.p.relaxed_force_tolerance
             self.s.last_jammed, self.s.last_pressure = jammed, m.pressure
-            self.s.pressure_points.append([self.s.log_strain, m.pressure])
+            if jammed:
+                self.s.branch_points.append([self.s.log_strain, m.pressure])
+            else:
+                self.s.branch_points = []
             if jammed and self.p.protocol == "friction_switch" and self.s.switched_at_cycle < 0:
                 self._switch_friction_on()
                 # friction changes P(strain): forget the frictionless points but this one
-                self.s.pressure_points = [self.s.pressure_points[-1]]
+                self.s.branch_points = self.s.branch_points[-1:]
             self._write_checkpoint()
         return self._finish()
 

@@ -22,13 +22,33 @@ using namespace LAMMPS_NS;
 
 namespace {
 constexpr double PI = 3.14159265358979323846;
+constexpr int MAXC = PairHertzMindlin2D::MAXCONTACT;
+
+// slot of partner `tag` in a grain's history (partners are packed, 0 ends the list)
+inline int find_slot(const double *partners, double tag)
+{
+  for (int k = 0; k < MAXC && partners[k] != 0.0; k++)
+    if (partners[k] == tag) return k;
+  return -1;
 }
+
+inline int new_slot(double *partners, double *shear, double tag)
+{
+  for (int k = 0; k < MAXC; k++)
+    if (partners[k] == 0.0) {
+      partners[k] = tag;
+      shear[k] = 0.0;
+      return k;
+    }
+  return -1;
+}
+}    // namespace
 
 PairHertzMindlin2D::PairHertzMindlin2D(LAMMPS *lmp) :
     Pair(lmp), kn_(-1.0), kt_(-1.0), gamman_(0.0), gammat_(0.0), mu_(-1.0), model_(-1),
     cap_total_(0), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
     local_max_omega2_(0.0), local_max_overlap_(0.0), local_nonfinite_(0), idx_partner_(-1),
-    idx_shear_(-1), nmax_touched_(0), touched_(nullptr), fix_id_("HM2D_HISTORY")
+    idx_shear_(-1), list_synced_(false), fix_id_("HM2D_HISTORY"), sync_fix_id_("HM2D_SYNC")
 {
   single_enable = 0;
   restartinfo = 0;                 // the driver re-issues pair_style after read_restart
@@ -45,7 +65,7 @@ PairHertzMindlin2D::~PairHertzMindlin2D()
     memory->destroy(setflag);
     memory->destroy(cutsq);
   }
-  memory->destroy(touched_);
+  if (modify && modify->get_fix_by_id(sync_fix_id_)) modify->delete_fix(sync_fix_id_);
 }
 
 void PairHertzMindlin2D::allocate()
@@ -140,6 +160,8 @@ void PairHertzMindlin2D::locate_history()
   idx_shear_ = atom->find_custom("hm2d_shear", flag, cols);
   if (idx_shear_ < 0 || flag != 1 || cols != MAXCONTACT)
     error->all(FLERR, "hertz/mindlin/2d: per-atom array hm2d_shear is missing or has the wrong shape");
+  if (!modify->get_fix_by_id(sync_fix_id_)) modify->add_fix(sync_fix_id_ + " all hm2d/history");
+  list_synced_ = false;    // a run starts: read the history from the atoms
 }
 
 double PairHertzMindlin2D::init_one(int, int)
@@ -151,24 +173,6 @@ double PairHertzMindlin2D::init_one(int, int)
   return 2.0 * all;
 }
 
-int PairHertzMindlin2D::find_slot(const double *partners, double tag)
-{
-  for (int k = 0; k < MAXCONTACT && partners[k] != 0.0; k++)
-    if (partners[k] == tag) return k;
-  return -1;
-}
-
-int PairHertzMindlin2D::new_slot(double *partners, double *shear, double tag)
-{
-  for (int k = 0; k < MAXCONTACT; k++)
-    if (partners[k] == 0.0) {
-      partners[k] = tag;
-      shear[k] = 0.0;
-      return k;
-    }
-  return -1;
-}
-
 void PairHertzMindlin2D::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -176,20 +180,16 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
   double **x = atom->x, **v = atom->v, **f = atom->f;
   double **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
-  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double dt = update->dt;
   const bool update_history = !update->setupflag;    // setup recomputes forces only
-  double **partner = atom->darray[idx_partner_];
-  double **shear = atom->darray[idx_shear_];
-
-  if (atom->nmax * MAXCONTACT > nmax_touched_) {
-    nmax_touched_ = atom->nmax * MAXCONTACT;
-    memory->destroy(touched_);
-    memory->create(touched_, nmax_touched_, "hm2d:touched");
-  }
-  std::memset(touched_, 0, sizeof(char) * nlocal * MAXCONTACT);
+  // the stability diagnostics are sampled on the steps that are checked, which keeps
+  // their divisions out of the other steps
+  const bool check_now = update->setupflag || update->ntimestep % check_every_ == 0;
+  if (neighbor->ago == 0 || !list_synced_) history_from_atoms();
+  double *pair_shear = pair_shear_.data();
+  char *pair_touch = pair_touch_.data();
 
   double ncontact = 0.0, nslide = 0.0;
   const int inum = list->inum;
@@ -199,36 +199,37 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
+    double *shear_i = pair_shear + first_[ii];
+    char *touch_i = pair_touch + first_[ii];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      // Evaluate every contact in the order of increasing tag, so that the two
-      // ranks that share a contact do exactly the same arithmetic.
-      const bool swapped = tag[i] > tag[j];
-      const int a = swapped ? j : i, b = swapped ? i : j;
-      const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
       const double rsq = dx * dx + dy * dy;
-      const double radsum = radius[a] + radius[b];
-      if (rsq >= radsum * radsum) continue;    // not in contact (NaN falls through, flagged below)
-
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) {    // not in contact: Dt restarts at 0 (NaN falls through, flagged below)
+        if (update_history) shear_i[jj] = 0.0, touch_i[jj] = 0;
+        continue;
+      }
+      // Every quantity below is exactly antisymmetric or symmetric under i <-> j in
+      // floating point, so the two ranks that share a contact compute the same bits.
       const double r = std::sqrt(rsq);
-      const double nx = dx / r, ny = dy / r;    // n_ab = r_ab / |r_ab|
-      const double tx = -ny, ty = nx;           // t_ab = n_ab rotated by +pi/2
+      const double rinv = 1.0 / r;
+      const double nx = dx * rinv, ny = dy * rinv;    // n_ij = r_ij / |r_ij|
+      const double tx = -ny, ty = nx;           // t_ij = n_ij rotated by +pi/2
       const double overlap = radsum - r;        // Delta^(n)
-      const double reff = radius[a] * radius[b] / radsum;
+      const double reff = radius[i] * radius[j] / radsum;
       const double sq = std::sqrt(overlap * reff);
       const double knc = kn_ * sq, ktc = kt_ * sq, gnc = gamman_ * sq, gtc = gammat_ * sq;
 
-      const double vx = v[a][0] - v[b][0], vy = v[a][1] - v[b][1];
+      const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1];
       const double vn = vx * nx + vy * ny;
-      const double vt = vx * tx + vy * ty - 0.5 * (omega[a][2] + omega[b][2]) * r;    // Eq. (rotation)
+      const double vt = vx * tx + vy * ty - 0.5 * (omega[i][2] + omega[j][2]) * r;    // Eq. (rotation)
 
       const double fn_el = knc * overlap;
       const double fn = fn_el - 0.5 * gnc * vn;
       const double cap = mu_ * MAX(cap_total_ ? fn : fn_el, 0.0);
 
-      // tangential history, read from the local grain's store
-      const int islot = find_slot(partner[i], (double) tag[j]);
-      double s = islot >= 0 ? shear[i][islot] : 0.0;
+      double s = shear_i[jj];
       if (update_history) s += vt * dt;
 
       double fs;
@@ -260,44 +261,30 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
 
       if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
 
-      // store the history in every local grain of the pair
-      const int ends[2] = {i, j};
-      for (int e = 0; e < 2; e++) {
-        const int g = ends[e];
-        if (g >= nlocal) continue;
-        const double other = (double) tag[ends[1 - e]];
-        int k = (e == 0) ? islot : find_slot(partner[g], other);
-        if (k < 0 && update_history) k = new_slot(partner[g], shear[g], other);
-        if (k < 0) {
-          if (update_history)
-            error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXCONTACT);
-          continue;
-        }
-        if (update_history) shear[g][k] = s;
-        touched_[g * MAXCONTACT + k] = 1;
-      }
+      if (update_history) shear_i[jj] = s, touch_i[jj] = 1;
 
-      const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // force on a from b
+      const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // F_ij, force on i from j
       const double tau = -0.5 * r * fs;                              // Eq. (total), on both
-      if (a < nlocal) {
-        f[a][0] += fx;
-        f[a][1] += fy;
-        torque[a][2] += tau;
+      {
+        f[i][0] += fx;
+        f[i][1] += fy;
+        torque[i][2] += tau;
       }
-      if (b < nlocal) {
-        f[b][0] -= fx;
-        f[b][1] -= fy;
-        torque[b][2] += tau;
+      if (j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        torque[j][2] += tau;
       }
 
-      // diagnostics: contact frequencies for the timestep check
-      const double inv_m = 1.0 / rmass[a] + 1.0 / rmass[b];
-      const double inv_i = 2.0 / (rmass[a] * radius[a] * radius[a]) + 2.0 / (rmass[b] * radius[b] * radius[b]);
-      double omega2 = 1.5 * knc * inv_m;    // d(F_n)/d(Delta) = 3/2 k_n
-      if (mu_ > 0.0) omega2 = MAX(omega2, (model_ == 1 ? 4.0 / 3.0 : 1.0) * ktc * (inv_m + 0.25 * r * r * inv_i));
-      local_max_omega2_ = MAX(local_max_omega2_, omega2);
-      local_max_overlap_ = MAX(local_max_overlap_, overlap / MIN(radius[a], radius[b]));
-      const double weight = (a < nlocal && b < nlocal) ? 1.0 : 0.5;
+      if (check_now) {    // contact frequencies for the timestep check
+        const double inv_m = 1.0 / rmass[i] + 1.0 / rmass[j];
+        const double inv_i = 2.0 / (rmass[i] * radius[i] * radius[i]) + 2.0 / (rmass[j] * radius[j] * radius[j]);
+        double omega2 = 1.5 * knc * inv_m;    // d(F_n)/d(Delta) = 3/2 k_n
+        if (mu_ > 0.0) omega2 = MAX(omega2, (model_ == 1 ? 4.0 / 3.0 : 1.0) * ktc * (inv_m + 0.25 * r * r * inv_i));
+        local_max_omega2_ = MAX(local_max_omega2_, omega2);
+        local_max_overlap_ = MAX(local_max_overlap_, overlap / MIN(radius[i], radius[j]));
+      }
+      const double weight = (j < nlocal) ? 1.0 : 0.5;
       ncontact += weight;
       if (sliding && mu_ > 0.0) nslide += weight;
 
@@ -311,28 +298,103 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
             evdwl += ktc * (0.5 * s * s + as * s * s / (3.0 * tstar) - s * s * s * s / (4.0 * tstar * tstar));
           }
         }
-        ev_tally_xyz(a, b, nlocal, newton_pair, evdwl, 0.0, fx, fy, 0.0, dx, dy, 0.0);
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, 0.0, dx, dy, 0.0);
       }
     }
   }
 
-  // forget the contacts that were not seen this step (Delta^(t) restarts at 0)
-  for (int i = 0; i < nlocal; i++) {
-    double *p = partner[i], *sh = shear[i];
-    const char *seen = touched_ + i * MAXCONTACT;
-    int keep = 0;
-    for (int k = 0; k < MAXCONTACT && p[k] != 0.0; k++) {
-      if (!seen[k]) continue;
-      p[keep] = p[k];
-      sh[keep] = sh[k];
-      keep++;
-    }
-    for (int k = keep; k < MAXCONTACT && p[k] != 0.0; k++) p[k] = sh[k] = 0.0;
-  }
-
   extra_[0] = ncontact;
   extra_[1] = nslide;
-  if (update->setupflag || update->ntimestep % check_every_ == 0) stability_check();
+  if (check_now) stability_check();
+}
+
+
+// Rebuild the neighbour-list history from the per-atom arrays (after the list was
+// built, atoms exchanged or sorted, or the arrays set between runs).
+void PairHertzMindlin2D::history_from_atoms()
+{
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const tagint *tag = atom->tag;
+  double **partner = atom->darray[idx_partner_];
+  double **shear = atom->darray[idx_shear_];
+  first_.resize(inum + 1);
+  first_[0] = 0;
+  for (int ii = 0; ii < inum; ii++) first_[ii + 1] = first_[ii] + numneigh[ilist[ii]];
+  pair_shear_.assign(first_[inum], 0.0);
+  pair_touch_.assign(first_[inum], 0);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int k = find_slot(partner[i], (double) tag[jlist[jj] & NEIGHMASK]);
+      if (k >= 0) {
+        pair_shear_[first_[ii] + jj] = shear[i][k];
+        pair_touch_[first_[ii] + jj] = 1;
+      }
+    }
+  }
+  list_synced_ = true;
+}
+
+// Write the neighbour-list history into the per-atom arrays of every local grain of
+// each contact (a ghost grain's owner writes its own copy).
+void PairHertzMindlin2D::history_to_atoms()
+{
+  if (!list_synced_ || list == nullptr) return;
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const tagint *tag = atom->tag;
+  double **partner = atom->darray[idx_partner_];
+  double **shear = atom->darray[idx_shear_];
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < MAXCONTACT; k++) partner[i][k] = shear[i][k] = 0.0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      if (!pair_touch_[first_[ii] + jj]) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const double value = pair_shear_[first_[ii] + jj];
+      const int ends[2] = {i, j};
+      for (int e = 0; e < 2; e++) {
+        const int g = ends[e];
+        if (g >= nlocal) continue;
+        const int k = new_slot(partner[g], shear[g], (double) tag[ends[1 - e]]);
+        if (k < 0) error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXCONTACT);
+        shear[g][k] = value;
+      }
+    }
+  }
+}
+
+FixHM2DHistory::FixHM2DHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  if (narg != 3) error->all(FLERR, "fix hm2d/history takes no arguments (it is created by the pair style)");
+}
+
+int FixHM2DHistory::setmask()
+{
+  return FixConst::PRE_EXCHANGE | FixConst::POST_RUN;
+}
+
+void FixHM2DHistory::sync()
+{
+  auto *pair = dynamic_cast<PairHertzMindlin2D *>(force->pair);
+  if (pair) pair->history_to_atoms();
+}
+
+void FixHM2DHistory::pre_exchange()
+{
+  sync();
+}
+
+void FixHM2DHistory::post_run()
+{
+  sync();
 }
 
 // Every check_every steps: stop the run, on every rank with the same message,

@@ -8,17 +8,25 @@
  *                model B: smooth approach to the cap                             Eq. (Ft)
  *   torque:      tau_ij = -(r_ij x F_t) . e_z / 2, the same on i and j          Eq. (total)
  *
- * The scalar history Dt is symmetric in (i, j); each grain keeps, for each of its
- * contacts, the partner's tag and Dt in per-atom arrays owned by a
- * `fix property/atom`, so the history moves with atoms between MPI ranks, is
- * permuted by atom sorting, survives reneighbouring and periodic wrapping, and is
- * written to restart files.  Requires `newton off` and `comm_modify vel yes`. */
+ * History.  The scalar history Dt is symmetric in (i, j).  During a run it lives in
+ * an array parallel to the neighbour list (read and written in order, as LAMMPS's
+ * fix neigh/history does).  Whenever atoms may move between ranks or in memory
+ * (before each reneighbouring) and at the end of every run, the companion fix
+ * `hm2d/history` copies it to per-atom arrays of a `fix property/atom` (partner tag
+ * and Dt for each contact of each grain); after the neighbour list is rebuilt it is
+ * read back from them.  So the history moves with atoms between MPI ranks, is
+ * permuted by atom sorting, survives periodic wrapping, is written to restart files,
+ * and can be read and set from Python between runs.
+ * Requires `newton off` (each rank keeps the history of the grains it owns) and
+ * `comm_modify vel yes`. */
 #ifndef HM2D_PAIR_HERTZ_MINDLIN_2D_H
 #define HM2D_PAIR_HERTZ_MINDLIN_2D_H
 
+#include "fix.h"
 #include "pair.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -35,6 +43,8 @@ class PairHertzMindlin2D : public Pair {
 
   static constexpr int MAXCONTACT = 16;    // contacts per grain kept in the history
 
+  void history_to_atoms();    // neighbour-list history -> per-atom arrays (fix hm2d/history)
+
  private:
   // contact-law parameters (see the config file for units and reasons)
   double kn_, kt_;            // k_n', k_t'   [force / length^(3/2)]
@@ -46,23 +56,37 @@ class PairHertzMindlin2D : public Pair {
   double max_overlap_;            // largest overlap / smaller radius before "runaway"
   int check_every_;               // steps between global stability checks
 
-  // per-step diagnostics, reduced over ranks every check_every_ steps
-  double local_max_omega2_;     // largest contact frequency^2 seen since last check
-  double local_max_overlap_;    // largest overlap / min radius seen since last check
-  int local_nonfinite_;         // 1 if a non-finite force was seen
+  // diagnostics, sampled and reduced over ranks every check_every_ steps
+  double local_max_omega2_;     // largest contact frequency^2 at the checked step
+  double local_max_overlap_;    // largest overlap / min radius at the checked step
+  int local_nonfinite_;         // 1 if a non-finite force was seen since the last check
   double extra_[2];             // pvector: contacts, sliding contacts (summed by compute pair)
 
-  // history storage
-  int idx_partner_, idx_shear_;    // indices of the two darrays in atom->darray
-  int nmax_touched_;
-  char *touched_;                  // slot seen this step [nmax * MAXCONTACT]
-  std::string fix_id_;
+  // history: per neighbour-list entry during a run, per atom between rebuilds
+  int idx_partner_, idx_shear_;      // indices of the two darrays in atom->darray
+  std::vector<int> first_;           // first_[ii]: offset of neighbour entries of ilist[ii]
+  std::vector<double> pair_shear_;   // Dt of each neighbour entry (0 when not touching)
+  std::vector<char> pair_touch_;     // 1 if the entry was in contact at the last compute
+  bool list_synced_;                 // pair arrays match the current neighbour list
+  std::string fix_id_, sync_fix_id_;
 
   void allocate();
   void locate_history();
+  void history_from_atoms();
   void stability_check();
-  static int find_slot(const double *partners, double tag);
-  static int new_slot(double *partners, double *shear, double tag);
+};
+
+// fix hm2d/history: created by the pair style; calls history_to_atoms() before
+// atoms are exchanged or sorted, and at the end of each run.
+class FixHM2DHistory : public Fix {
+ public:
+  FixHM2DHistory(class LAMMPS *, int, char **);
+  int setmask() override;
+  void pre_exchange() override;
+  void post_run() override;
+
+ private:
+  void sync();
 };
 
 }    // namespace LAMMPS_NS
