@@ -17,8 +17,9 @@ import time
 
 import numpy as np
 
+from engine.contact_law import find_overlapping_pairs
 from engine.initial_state import random_start
-from engine.lammps_system import create_system, read_state
+from engine.lammps_system import DiskState, create_system, read_state
 from engine.params import engine_parameters
 from engine.runtime import start_lammps
 
@@ -38,13 +39,14 @@ def dense_packing(n: int, seed: int):
     dense = read_state(lmp)
     rank = int(lmp.extract_setting("world_rank"))
     lmp.close()
-    dense.velocities[:] = 0.0
-    dense.omegas[:] = 0.0
-    return dense, rank
+    # store the grains in spatial order, as LAMMPS's own atom sorting would, so that
+    # neither style is timed on a memory layout that it would sort away later
+    order = np.lexsort((dense.positions[:, 0] // 1.0, dense.positions[:, 1] // 1.0))
+    return DiskState(positions=dense.positions[order], radii=dense.radii[order], box=dense.box), rank
 
 
-def throughput(state, style: str, steps: int) -> tuple[float, float]:
-    """(atom-steps per second, contacts per particle) for one pair style."""
+def throughput(state, style: str, steps: int) -> float:
+    """Atom-steps per second of one pair style on ``state``."""
     p = engine_parameters({"timestep": 1e-4, "model": "B" if style == "plugin model B" else "A"})
     lmp = start_lammps()
     create_system(lmp, state, p.law(), p.checks(), p.timestep)
@@ -58,9 +60,8 @@ def throughput(state, style: str, steps: int) -> tuple[float, float]:
     start = time.perf_counter()
     lmp.command(f"run {steps}")
     seconds = time.perf_counter() - start
-    contacts = lmp.get_thermo("c_contacts[1]") if style != "stock gran/hertz/history" else float("nan")
     lmp.close()
-    return state.n_particles * steps / seconds, contacts / state.n_particles
+    return state.n_particles * steps / seconds
 
 
 def main() -> None:
@@ -72,14 +73,11 @@ def main() -> None:
     state, rank = dense_packing(args.n, seed=1)
     styles = ["stock gran/hertz/history", "plugin model A", "plugin model B"]
     results: dict[str, list[float]] = {s: [] for s in styles}
-    z = float("nan")
     for _ in range(args.repeats):
         for style in styles:
-            rate, zc = throughput(state, style, args.steps)
-            results[style].append(rate)
-            if style == "plugin model A":
-                z = zc
+            results[style].append(throughput(state, style, args.steps))
     if rank == 0:
+        z = 2 * len(find_overlapping_pairs(state.positions, state.radii, state.box)) / args.n
         phi = np.pi * np.sum(state.radii**2) / (state.box[0] * state.box[1])
         print(f"dense packing: N = {args.n}, phi = {phi:.3f}, contacts per disk = {z:.2f}, {args.steps} steps per run, "
               f"best of {args.repeats}")
