@@ -1,0 +1,52 @@
+"""Spectrum files: layout, values, and refusal of bad packings."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from analysis.spectrum import hardy_spectrum_direct
+from analysis.spectrum_file import complex_values, main
+from test_balance import balanced_network
+
+
+def packing_file(path, network, **attrs):
+    ds = xr.Dataset(
+        {"position": (("particle", "xy"), network.positions),
+         "contact_i": ("contact", network.contact_i), "contact_j": ("contact", network.contact_j),
+         "branch": (("contact", "xy"), network.branch), "force": (("contact", "xy"), network.force)},
+        coords={"xy": ["x", "y"]},
+        attrs={"box_length_x": network.box_length, "box_length_y": network.box_length, "mu": 1.0, "model": "A",
+               "protocol": "standard", "seed": 3, **attrs})
+    ds.to_netcdf(path)
+    return path
+
+
+def test_spectrum_file_layout_and_values(tmp_path):
+    net = balanced_network(2)
+    packing = packing_file(tmp_path / "packing.nc", net)
+    out = tmp_path / "spectrum.nc"
+    assert main([str(packing), str(out), "--n-max", "6"]) == 0
+    ds = xr.open_dataset(out)
+    assert ds["sigma_k_real"].dims == ("component", "kx", "ky")
+    assert list(ds["component"].values) == ["sigma1", "sigma2", "sigma3", "sigma4"]
+    assert np.allclose(ds["kx"].values, 2 * np.pi * np.arange(-6, 7) / net.box_length)
+    reference = hardy_spectrum_direct(net, 6).values
+    assert np.max(np.abs(complex_values(ds) - reference)) < 1e-12 * np.max(np.abs(reference))
+    assert ds.attrs["divergence_residual"] < 1e-11 and ds.attrs["radial_12_residual"] < 1e-11
+    assert ds.attrs["tolerance"] == 1e-12 and ds.attrs["method"] == "nufft"
+    assert ds.attrs["mu"] == 1.0 and ds.attrs["seed"] == 3
+    for name in ("sigma_k_real", "sigma_k_imag", "kx", "ky"):
+        assert ds[name].attrs["units"]
+
+
+def test_bad_packing_gives_an_error_and_no_file(tmp_path, capsys):
+    net = balanced_network(2)
+    force = net.force.copy()
+    force[3, 0] = np.nan
+    bad = type(net)(net.positions, net.contact_i, net.contact_j, net.branch, force, net.box_length)
+    packing = packing_file(tmp_path / "packing.nc", bad)
+    out = tmp_path / "spectrum.nc"
+    assert main([str(packing), str(out), "--n-max", "4"]) == 1
+    assert "force has NaN" in capsys.readouterr().err
+    assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["packing.nc"]
