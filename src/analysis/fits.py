@@ -1,0 +1,57 @@
+"""Power-law exponents with bootstrap confidence intervals over samples.
+
+* nu from C_ring_11(k) ~ k^-nu at low k, and from the average of the 11, 12, 21, 22
+  block as the paper does (Sec. IV.B);
+* eta from V_P(R) ~ R^-eta, Eq. (eqvar); nu = 2 - eta is the reported consistency check;
+* the low-k exponent alpha of the torque autocorrelation C_ring_44 ~ k^alpha
+  (hyperuniform when alpha > 0).
+
+Each fit is a least-squares line through (log x, log y) over a window [x_lo, x_hi];
+its interval comes from resampling the samples with replacement (percentile bootstrap).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Exponent:
+    value: float  # the fitted exponent on all samples
+    low: float  # lower end of the confidence interval
+    high: float  # upper end
+    confidence: float  # e.g. 0.95
+    n_points: int  # points in the fit window
+    window: tuple[float, float]
+
+
+def log_slope(x: np.ndarray, y: np.ndarray) -> float:
+    """Least-squares slope of log y against log x; NaN if any y <= 0."""
+    if np.any(y <= 0):
+        return float("nan")
+    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
+
+
+def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callable[[np.ndarray], np.ndarray],
+                       window: tuple[float, float], sign: float = -1.0, confidence: float = 0.95,
+                       resamples: int = 1000, seed: int = 0) -> Exponent:
+    """Exponent sign * d log y / d log x with y = statistic(per_sample rows), per_sample
+    of shape (S, ...); the bootstrap redraws the S rows."""
+    inside = (x >= window[0]) & (x <= window[1])
+    if inside.sum() < 2:
+        raise ValueError(f"fit window {window} holds {inside.sum()} points; need at least 2")
+    value = sign * log_slope(x[inside], statistic(per_sample)[inside])
+    rng = np.random.default_rng(seed)
+    s = per_sample.shape[0]
+    draws = np.array([sign * log_slope(x[inside], statistic(per_sample[rng.integers(0, s, s)])[inside])
+                      for _ in range(resamples)])
+    draws = draws[np.isfinite(draws)]
+    if draws.size == 0:
+        raise ValueError("no bootstrap resample gave a positive quantity to fit")
+    tail = 100 * (1 - confidence) / 2
+    low, high = np.percentile(draws, [tail, 100 - tail])
+    return Exponent(value=value, low=float(low), high=float(high), confidence=confidence,
+                    n_points=int(inside.sum()), window=(float(window[0]), float(window[1])))
