@@ -1,0 +1,183 @@
+"""Per-condition ensemble dataset: correlation matrices, V_P(R), exponents, transforms.
+
+    python -m analysis.ensemble SPECTRUM.nc [SPECTRUM.nc ...] --out ENSEMBLE.nc \\
+        --nu-window K_LO K_HI --eta-window R_LO R_HI [--torque-window K_LO K_HI] \\
+        [--radii R1 R2 ...] [--confidence 0.95] [--resamples 1000]
+
+All spectra of an ensemble share n_max.  Their cells differ slightly (the packing
+fraction at the target pressure varies between samples); matrices are averaged on the
+integer grid n and reported at k = 2 pi n / <L>, each sample weighted by its own area
+(``box_length_spread`` records the largest relative deviation of L from <L>).
+
+Layout (netCDF4; every variable has ``units`` and ``long_name``):
+
+* ``C_cartesian(a, b, kx, ky)``, ``C_radial(a, b, kx, ky)``: Eq. (fourcarcor) and
+  Eq. (fourier:radial:corr), normalised as in :mod:`analysis.correlations`;
+  ``a``, ``b`` = sigma1..sigma4.
+* ``shell_k(shell)``, ``shell_modes(shell)``; ``C_cartesian_shell``, ``C_radial_shell``
+  ``(a, b, shell)`` and their ``*_error`` (standard errors over samples);
+  ``C_pressure_block_shell(shell)``: mean of the 11, 12, 21, 22 radial entries.
+* ``V_P(radius)``, ``V_P_error(radius)`` (bootstrap standard deviation),
+  ``V_P_truncation(radius)``: Eq. (eqvar).
+* ``pressure_transform(m, r)``, ``torque_transform(m, r)``: Eq. (transforms) of the
+  shell-averaged C_ring_11 and C_ring_44, m = 0, 2, 4.
+* attributes: ``nu``, ``nu_low``, ``nu_high`` (from C_ring_11), ``nu_block*`` (from the
+  pressure block), ``eta*`` (from V_P), ``torque_alpha*`` (C_ring_44 ~ k^alpha; > 0 is
+  hyperuniform), ``nu_plus_eta`` (the paper's relation nu = 2 - eta predicts 2), the fit
+  windows, ``confidence``, ``n_samples``, ``box_length``, ``box_length_spread``, and the
+  condition (mu, model, protocol, n_particles).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from engine.packing_io import write_atomically
+
+from .correlations import block_average, correlation_matrices
+from .fits import Exponent, bootstrap_exponent
+from .spectrum import COMPONENTS
+from .spectrum_file import complex_values
+from .transforms import transform_tabulated
+from .variance import combine, pressure_variance
+
+STRESS2 = "(force/length)^2 length^2"  # C = A <sigma sigma*>: stress^2 x area
+
+
+def _var(dims: tuple, data: np.ndarray, units: str, long_name: str) -> tuple:
+    return (dims, data, {"units": units, "long_name": long_name})
+
+
+def _exponent_attrs(prefix: str, fit: Exponent) -> dict:
+    return {prefix: fit.value, f"{prefix}_low": fit.low, f"{prefix}_high": fit.high,
+            f"{prefix}_window": list(fit.window), f"{prefix}_points": fit.n_points}
+
+
+def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], eta_window: tuple[float, float],
+                     torque_window: tuple[float, float] | None = None, radii: np.ndarray | None = None,
+                     confidence: float = 0.95, resamples: int = 1000, transform_r: np.ndarray | None = None) -> xr.Dataset:
+    if len(spectra) < 2:
+        raise ValueError(f"an ensemble needs at least 2 spectra, got {len(spectra)}")
+    n_max = {int(ds.attrs["n_max"]) for ds in spectra}
+    if len(n_max) != 1:
+        raise ValueError(f"spectra of one ensemble must share n_max, got {sorted(n_max)}")
+    n_max = n_max.pop()
+    lengths = np.array([float(ds.attrs["box_length"]) for ds in spectra])
+    mean_length = float(lengths.mean())
+    n = np.arange(-n_max, n_max + 1)
+    k = 2 * np.pi * n / mean_length
+    weights = np.sqrt(lengths**2 / mean_length**2)  # C = A <|sigma|^2>: each sample with its area
+    values = np.stack([complex_values(ds) for ds in spectra]) * weights[:, None, None, None]
+    c = correlation_matrices(values, k, mean_length)
+
+    if radii is None:
+        radii = np.geomspace(1.0, mean_length / 4, 16)
+    radii = np.asarray(radii, dtype=float)
+    parts = [pressure_variance(complex_values(ds)[0][None], 2 * np.pi * n / length, length, radii)
+             for ds, length in zip(spectra, lengths, strict=True)]
+    vp_rows = np.concatenate([np.concatenate([p.per_sample, p.mean_pressure[:, None]], axis=1) for p in parts])
+    vp = combine(vp_rows[:, :-1], vp_rows[:, -1])
+    truncation = np.max([p.truncation for p in parts], axis=0)
+
+    def vp_statistic(rows):
+        return combine(rows[:, :-1], rows[:, -1])
+
+    rng = np.random.default_rng(0)
+    s = len(spectra)
+    vp_error = np.std([vp_statistic(vp_rows[rng.integers(0, s, s)]) for _ in range(200)], axis=0)
+
+    per_shell = c.per_sample_radial_shell
+    common = dict(confidence=confidence, resamples=resamples)
+    fits = {
+        "nu": bootstrap_exponent(c.shell_k, per_shell[:, 0, 0], lambda rows: rows.mean(axis=0), nu_window, **common),
+        "nu_block": bootstrap_exponent(c.shell_k, per_shell, lambda rows: block_average(rows.mean(axis=0)),
+                                       nu_window, **common),
+        "eta": bootstrap_exponent(radii, vp_rows, vp_statistic, eta_window, **common),
+        "torque_alpha": bootstrap_exponent(c.shell_k, per_shell[:, 3, 3], lambda rows: rows.mean(axis=0),
+                                           torque_window or nu_window, sign=1.0, **common),
+    }
+    if transform_r is None:
+        transform_r = np.linspace(1.0, mean_length / 2, 64)
+    ms = np.array([0, 2, 4])
+    pressure_t = np.stack([transform_tabulated(c.shell_k, c.radial_shell[0, 0], m, transform_r) for m in ms])
+    torque_t = np.stack([transform_tabulated(c.shell_k, c.radial_shell[3, 3], m, transform_r) for m in ms])
+
+    ab, grid, shell, radius = ("a", "b"), ("kx", "ky"), ("shell",), ("radius",)
+    pressure2 = "(force/length)^2"
+    data = {
+        "C_cartesian": _var(ab + grid, c.cartesian, STRESS2, "Cartesian stress autocorrelation, Eq. (fourcarcor)"),
+        "C_radial": _var(ab + grid, c.radial, STRESS2, "radial stress autocorrelation, Eq. (fourier:radial:corr)"),
+        "shell_k": _var(shell, c.shell_k, "1/length", "mean |k| of the shell"),
+        "shell_modes": _var(shell, c.shell_modes, "1", "wavevectors in the shell"),
+        "C_cartesian_shell": _var(ab + shell, c.cartesian_shell, STRESS2, "shell average of C_cartesian"),
+        "C_cartesian_shell_error": _var(ab + shell, c.cartesian_shell_error, STRESS2, "standard error over samples"),
+        "C_radial_shell": _var(ab + shell, c.radial_shell, STRESS2, "shell average of C_radial"),
+        "C_radial_shell_error": _var(ab + shell, c.radial_shell_error, STRESS2, "standard error over samples"),
+        "C_pressure_block_shell": _var(shell, block_average(c.radial_shell), STRESS2, "mean of radial 11, 12, 21, 22"),
+        "V_P": _var(radius, vp, pressure2, "pressure variance on circles, Eq. (eqvar)"),
+        "V_P_error": _var(radius, vp_error, pressure2, "bootstrap standard deviation of V_P"),
+        "V_P_truncation": _var(radius, truncation, "1", "outer-shell share of the k-sum (truncation bound)"),
+        "pressure_transform": _var(("m", "r"), pressure_t, pressure2, "Eq. (transforms) of C_ring_11"),
+        "torque_transform": _var(("m", "r"), torque_t, pressure2, "Eq. (transforms) of C_ring_44"),
+    }
+    coords = {
+        "a": list(COMPONENTS), "b": list(COMPONENTS),
+        "kx": ("kx", k, {"units": "1/length", "long_name": "2 pi n_x / <L>"}),
+        "ky": ("ky", k, {"units": "1/length", "long_name": "2 pi n_y / <L>"}),
+        "shell": ("shell", np.arange(1, len(c.shell_k) + 1), {"units": "1", "long_name": "round(|n|)"}),
+        "radius": ("radius", radii, {"units": "length", "long_name": "circle radius R"}),
+        "m": ("m", ms, {"units": "1", "long_name": "Bessel order of the transform"}),
+        "r": ("r", transform_r, {"units": "length", "long_name": "distance"}),
+    }
+    attrs = {"n_samples": s, "box_length": mean_length,
+             "box_length_spread": float(np.max(np.abs(lengths / mean_length - 1))), "confidence": confidence,
+             "n_max": n_max}
+    for name, fit in fits.items():
+        attrs.update(_exponent_attrs(name, fit))
+    attrs["nu_plus_eta"] = fits["nu"].value + fits["eta"].value
+    for name in ("mu", "model", "protocol", "n_particles"):
+        values_ = {ds.attrs.get(name) for ds in spectra}
+        if len(values_) > 1:
+            raise ValueError(f"spectra of one ensemble disagree on {name}: {sorted(map(str, values_))}")
+        if None not in values_:
+            attrs[name] = values_.pop()
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("spectra", type=Path, nargs="+")
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--nu-window", type=float, nargs=2, required=True, metavar=("K_LO", "K_HI"))
+    parser.add_argument("--eta-window", type=float, nargs=2, required=True, metavar=("R_LO", "R_HI"))
+    parser.add_argument("--torque-window", type=float, nargs=2, metavar=("K_LO", "K_HI"))
+    parser.add_argument("--radii", type=float, nargs="+")
+    parser.add_argument("--confidence", type=float, default=0.95)
+    parser.add_argument("--resamples", type=int, default=1000)
+    args = parser.parse_args(argv)
+    try:
+        spectra = []
+        for path in args.spectra:
+            with xr.open_dataset(path, engine="netcdf4") as ds:
+                spectra.append(ds.load())
+        result = ensemble_dataset(spectra, tuple(args.nu_window), tuple(args.eta_window),
+                                  tuple(args.torque_window) if args.torque_window else None,
+                                  np.array(args.radii) if args.radii else None, args.confidence, args.resamples)
+        write_atomically(result, args.out)
+        a = result.attrs
+        print(f"wrote {args.out}: {a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "
+              f"eta = {a['eta']:.3f} [{a['eta_low']:.3f}, {a['eta_high']:.3f}], "
+              f"torque alpha = {a['torque_alpha']:.3f}")
+    except Exception as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,55 @@
+"""The per-condition ensemble dataset, end to end on synthetic spectra."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis.ensemble import ensemble_dataset, main
+from analysis.spectrum import hardy_spectrum_nufft
+from analysis.spectrum_file import spectrum_dataset
+from test_correlations import random_contacts
+
+
+def spectra(count: int, box: float = 16.0, n_max: int = 8, seed: int = 0) -> list[xr.Dataset]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(count):
+        net = random_contacts(rng, box * (1 + rng.uniform(-0.002, 0.002)))
+        ds = spectrum_dataset(hardy_spectrum_nufft(net, n_max, 1e-10), "nufft", 1e-10,
+                              {"mu": 1.0, "model": "A", "protocol": "standard"}, net.n_particles)
+        ds.attrs["n_particles"] = 100
+        out.append(ds)
+    return out
+
+
+def test_ensemble_of_normal_fluctuations():
+    ds = ensemble_dataset(spectra(30), nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), resamples=200)
+    # independent random contacts: flat C_11 (nu ~ 0) and V_P ~ 1/R^2 (eta ~ 2)
+    assert ds.attrs["nu_low"] < 0 < ds.attrs["nu_high"] or abs(ds.attrs["nu"]) < 0.15
+    assert ds.attrs["eta"] == pytest.approx(2.0, abs=0.25)
+    assert ds.attrs["n_samples"] == 30 and ds.attrs["mu"] == 1.0
+    assert ds["C_radial"].dims == ("a", "b", "kx", "ky")
+    assert np.all(ds["V_P_truncation"].values < 0.05)
+    for name in ds.data_vars:
+        assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
+    assert ds["pressure_transform"].sizes == {"m": 3, "r": 64}
+
+
+def test_ensemble_cli_writes_the_file(tmp_path):
+    paths = []
+    for i, ds in enumerate(spectra(4, seed=1)):
+        paths.append(tmp_path / f"s{i}.nc")
+        ds.to_netcdf(paths[-1])
+    out = tmp_path / "ensemble.nc"
+    assert main([*map(str, paths), "--out", str(out), "--nu-window", "0.3", "3.5", "--eta-window", "1", "4",
+                 "--resamples", "50"]) == 0
+    assert xr.open_dataset(out).attrs["n_samples"] == 4
+
+
+def test_ensemble_refuses_mixed_conditions():
+    a, b = spectra(2), spectra(2, seed=3)
+    b[0].attrs["mu"] = 0.0
+    with pytest.raises(ValueError, match="disagree on mu"):
+        ensemble_dataset(a + b, (0.3, 3.5), (1.0, 4.0), resamples=10)
