@@ -2,7 +2,7 @@
 
     python -m analysis.ensemble SPECTRUM.nc [SPECTRUM.nc ...] --out ENSEMBLE.nc \\
         --nu-window K_LO K_HI --eta-window R_LO R_HI [--torque-window K_LO K_HI] \\
-        [--radii R1 R2 ...] [--confidence 0.95] [--resamples 1000]
+        [--radii R1 R2 ... | --n-radii 16] [--confidence 0.95] [--resamples 1000]
 
 All spectra of an ensemble share n_max.  Their cells differ slightly (the packing
 fraction at the target pressure varies between samples); matrices are averaged on the
@@ -156,7 +156,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--nu-window", type=float, nargs=2, required=True, metavar=("K_LO", "K_HI"))
     parser.add_argument("--eta-window", type=float, nargs=2, required=True, metavar=("R_LO", "R_HI"))
     parser.add_argument("--torque-window", type=float, nargs=2, metavar=("K_LO", "K_HI"))
-    parser.add_argument("--radii", type=float, nargs="+")
+    radii = parser.add_mutually_exclusive_group()
+    radii.add_argument("--radii", type=float, nargs="+", help="circle radii for V_P [length]")
+    radii.add_argument("--n-radii", type=int, help="this many radii, log-spaced from 1 to L/4 (default 16)")
     parser.add_argument("--confidence", type=float, default=0.95)
     parser.add_argument("--resamples", type=int, default=1000)
     args = parser.parse_args(argv)
@@ -165,9 +167,13 @@ def main(argv: list[str] | None = None) -> int:
         for path in args.spectra:
             with xr.open_dataset(path, engine="netcdf4") as ds:
                 spectra.append(ds.load())
+        radii_values = np.array(args.radii) if args.radii else None
+        if args.n_radii:
+            length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
+            radii_values = np.geomspace(1.0, length / 4, args.n_radii)
         result = ensemble_dataset(spectra, tuple(args.nu_window), tuple(args.eta_window),
                                   tuple(args.torque_window) if args.torque_window else None,
-                                  np.array(args.radii) if args.radii else None, args.confidence, args.resamples)
+                                  radii_values, args.confidence, args.resamples)
         write_atomically(result, args.out)
         a = result.attrs
         print(f"wrote {args.out}: {a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "

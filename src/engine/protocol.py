@@ -308,6 +308,19 @@ class JammingProtocol:
             self.lmp.command("run 0")
             m = self._monitor()
         fixed = self.p.relaxation == "fixed"
+        while True:
+            m = self._cycles(m, fixed)
+            result = self._finish()
+            if result is not None:
+                return result
+            # the packing crept or unjammed instead of settling: compress on
+            self.s.last_jammed = False
+            m = self._monitor()
+            log(f"cycle {self.s.cycle}: final relaxation did not settle (P = {m.pressure:.4g}, residual "
+                f"{m.residual:.3g}); back to compression cycles", self.rank)
+
+    def _cycles(self, m: Monitor, fixed: bool) -> Monitor:
+        """Compression cycles until a relaxed, jammed state lies within the target pressure."""
         while not (self.s.last_jammed and self._within_target(m)):
             if self.s.cycle >= self.p.max_cycles:
                 raise ProtocolError(f"no packing at P = {self.p.target_pressure} after {self.s.cycle} cycles "
@@ -331,7 +344,7 @@ class JammingProtocol:
                 # friction changes P(strain): forget the frictionless points but this one
                 self.s.branch_points = self.s.branch_points[-1:]
             self._write_checkpoint()
-        return self._finish()
+        return m
 
     def _switch_friction_on(self) -> None:
         self.s.mu_now = self.p.mu
@@ -339,9 +352,11 @@ class JammingProtocol:
         self.lmp.command(pair_style_command(self.p.law(self.s.mu_now), self.p.checks()))
         log(f"cycle {self.s.cycle}: jammed without friction; mu switched to {self.p.mu:g}", self.rank)
 
-    def _finish(self) -> PackingResult:
+    def _finish(self) -> PackingResult | None:
         """Relax to mechanical equilibrium, zero velocities and spins, and verify the
-        exact residuals; relax further (within max_final_relaxation_steps) if needed."""
+        exact residuals; relax further (within max_final_relaxation_steps) if needed.
+        None if the state does not settle within that budget or leaves the target
+        pressure window (a creeping frictional packing): the caller compresses on."""
         tolerance = self.p.final_force_tolerance
         budget = self.p.max_final_relaxation_steps
         # the monitor's residual estimates the mean contact force from the virial; aim
@@ -353,14 +368,13 @@ class JammingProtocol:
             m, steps = self._relax(monitor_target, budget - spent, fixed=False)
             spent += steps
             self._progress("final", m, time.perf_counter() - t, steps)
+            if not self._within_target(m):
+                return None
             result = self._static_result()
             if max(result.max_force_residual, result.max_torque_residual) <= tolerance:
                 return result
             if spent >= budget:
-                raise ProtocolError(
-                    f"final state not in mechanical equilibrium after {spent} relaxation steps: force "
-                    f"residual {result.max_force_residual:.3g}, torque residual "
-                    f"{result.max_torque_residual:.3g} > {tolerance:g}; raise max_final_relaxation_steps")
+                return None
             monitor_target *= 0.3
 
     def _static_result(self) -> PackingResult:

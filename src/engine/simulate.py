@@ -1,11 +1,12 @@
 """Command line: make one jammed packing and write its netCDF file.
 
     python -m engine.simulate --n-particles 1000 --seed 3 --out packing.nc \\
-        [--config study.yaml] [--set mu=0 --set model=B ...] [--checkpoint-dir DIR]
+        [--config study.yaml] [--engine-json '{"mu": 0}'] [--set mu=0 --set model=B ...]
+        [--checkpoint-dir DIR]
 
 Runs on MPI ranks too: ``mpiexec -n 4 python -m engine.simulate ...`` (rank 0 writes).
 Engine parameters come from ``config/engine.yaml``, updated by the ``engine:`` section
-of ``--config`` and then by ``--set``.  A killed run started again with the same
+of ``--config``, then by ``--engine-json``, then by ``--set``.  A killed run started again with the same
 arguments resumes from its checkpoint; the checkpoint is removed once the packing file
 is complete.  On any error the message names the cause, no packing file is written,
 and the exit status is 1.
@@ -14,6 +15,7 @@ and the exit status is 1.
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import sys
 from pathlib import Path
@@ -28,11 +30,16 @@ def parse_value(text: str) -> Any:
     return yaml.safe_load(text)
 
 
-def parameters_from_args(config: Path | None, settings: list[str]) -> EngineParameters:
+def parameters_from_args(config: Path | None, settings: list[str], engine_json: str | None = None) -> EngineParameters:
     overrides: dict[str, Any] = {}
     if config is not None:
         loaded = yaml.safe_load(Path(config).read_text()) or {}
         overrides.update(loaded.get("engine", {}) or {})
+    if engine_json:
+        try:
+            overrides.update(json.loads(engine_json))
+        except json.JSONDecodeError as error:
+            raise ConfigError(f"--engine-json is not valid JSON: {error}") from None
     for item in settings:
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
@@ -74,6 +81,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--config", type=Path, help="YAML file whose 'engine:' section overrides defaults")
+    parser.add_argument("--engine-json", help="JSON object of engine overrides (applied after --config)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--checkpoint-dir", type=Path)
     parser.add_argument("--quiet", action="store_true")
@@ -81,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.n_particles < 2:
             raise ConfigError(f"--n-particles {args.n_particles}: need at least 2 disks")
-        params = parameters_from_args(args.config, args.set)
+        params = parameters_from_args(args.config, args.set, args.engine_json)
         make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet)
     except Exception as error:  # one clear line, no traceback, no output file
         message = str(error).strip().splitlines()

@@ -1,0 +1,97 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the stress-correlation study (validated before any job runs).
+type: object
+additionalProperties: false
+properties:
+  engine:
+    description: overrides of config/engine.yaml (engine parameters; checked again by the engine)
+    type: object
+    default: {}
+  conditions:
+    description: the ensembles to simulate; each is a friction coefficient, a contact model and a protocol
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, mu, model, protocol]
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_]+$", description: "wildcard value, used in paths"}
+        mu: {type: number, minimum: 0}
+        model: {type: string, enum: [A, B]}
+        protocol: {type: string, enum: [standard, friction_switch]}
+  sizes:
+    description: numbers of disks N (even)
+    type: array
+    minItems: 1
+    items: {type: integer, minimum: 16, multipleOf: 2}
+  samples:
+    description: packings per condition and size (seeds 1..samples)
+    type: integer
+    minimum: 2
+  mpi_ranks:
+    description: MPI ranks for one packing (LAMMPS with MPICH's mpiexec)
+    type: integer
+    minimum: 1
+    default: 1
+  figures:
+    description: which condition plays which role in the paper's figures
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      frictional: {type: string, default: frictional_A, description: "mu = 1, model A (Figs. 1-4, 6, 8a)"}
+      frictional_B: {type: string, default: frictional_B, description: "mu = 1, model B (Fig. 5)"}
+      frictionless: {type: string, default: frictionless, description: "mu = 0 (Figs. 5, 7, 8b)"}
+      switch: {type: string, default: switch, description: "friction-switch protocol (Fig. 9)"}
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      n_max:
+        description: spectra on k = 2 pi n / L with |n_x|, |n_y| <= n_max
+        type: integer
+        minimum: 4
+        default: 32
+      tolerance:
+        description: relative error of the NUFFT fast path (benchmarks/spectrum_fast_path.py)
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 1.0e-12
+      nu_window:
+        description: "[k_lo, k_hi] in 1/length: fit window of C_11 ~ k^-nu"
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [0.1, 1.5]
+      eta_window:
+        description: "[R_lo, R_hi] in length: fit window of V_P ~ R^-eta"
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [2.0, 8.0]
+      radii:
+        description: "number of circle radii for V_P, log-spaced from 1 to L/4"
+        type: integer
+        minimum: 4
+        default: 16
+      field_cutoff:
+        description: coarse-graining radius r_c of Fig. 1 [length]
+        type: number
+        exclusiveMinimum: 0
+        default: 2.0
+      confidence:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.95
+      resamples:
+        description: bootstrap resamples for the intervals
+        type: integer
+        minimum: 10
+        default: 1000
+required: [conditions, sizes, samples]

@@ -1,0 +1,97 @@
+# The paper's figures, in its order; each needs only what it draws.
+
+
+rule fig1_fields:
+    input:
+        spectrum_path(role("frictional"), LARGEST, 1),
+    output:
+        pdf="results/figures/fig1_fields.pdf",
+        png=report("results/figures/fig1_fields.png", category="Figures", caption="../docs/report/fig1.rst"),
+    params:
+        cutoff=ANALYSIS.get("field_cutoff", 2.0),
+    script:
+        "../scripts/figures/fig1_fields.py"
+
+
+rule fig2_cartesian_matrix:
+    input:
+        ensemble_path(role("frictional"), LARGEST),
+    output:
+        pdf="results/figures/fig2_cartesian_matrix.pdf",
+        png=report("results/figures/fig2_cartesian_matrix.png", category="Figures", caption="../docs/report/fig2.rst"),
+    script:
+        "../scripts/figures/fig2_cartesian_matrix.py"
+
+
+rule fig3_radial_matrix:
+    input:
+        ensemble_path(role("frictional"), LARGEST),
+    output:
+        pdf="results/figures/fig3_radial_matrix.pdf",
+        png=report("results/figures/fig3_radial_matrix.png", category="Figures", caption="../docs/report/fig3.rst"),
+    script:
+        "../scripts/figures/fig3_radial_matrix.py"
+
+
+rule fig4_off_diagonal:
+    input:
+        ensemble_path(role("frictional"), LARGEST),
+    output:
+        pdf="results/figures/fig4_off_diagonal.pdf",
+        png=report("results/figures/fig4_off_diagonal.png", category="Figures", caption="../docs/report/fig4.rst"),
+    script:
+        "../scripts/figures/fig4_off_diagonal.py"
+
+
+rule fig5_pressure_torque:
+    input:
+        frictional=ensemble_path(role("frictional"), LARGEST),
+        frictional_B=ensemble_path(role("frictional_B"), LARGEST),
+        frictionless=ensemble_path(role("frictionless"), LARGEST),
+    output:
+        pdf="results/figures/fig5_pressure_torque.pdf",
+        png=report("results/figures/fig5_pressure_torque.png", category="Figures", caption="../docs/report/fig5.rst"),
+    script:
+        "../scripts/figures/fig5_pressure_torque.py"
+
+
+rule fig6_variance_frictional:
+    input:
+        ensemble_path(role("frictional"), LARGEST),
+    output:
+        pdf="results/figures/fig6_variance_frictional.pdf",
+        png=report("results/figures/fig6_variance_frictional.png", category="Figures", caption="../docs/report/fig6.rst"),
+    script:
+        "../scripts/figures/fig6_variance_frictional.py"
+
+
+rule fig7_variance_frictionless:
+    input:
+        ensemble_path(role("frictionless"), LARGEST),
+    output:
+        pdf="results/figures/fig7_variance_frictionless.pdf",
+        png=report("results/figures/fig7_variance_frictionless.png", category="Figures", caption="../docs/report/fig7.rst"),
+    script:
+        "../scripts/figures/fig7_variance_frictionless.py"
+
+
+rule fig8_force_chains:
+    input:
+        frictional=packing_path(role("frictional"), LARGEST, 1),
+        frictionless=packing_path(role("frictionless"), LARGEST, 1),
+    output:
+        pdf="results/figures/fig8_force_chains.pdf",
+        png=report("results/figures/fig8_force_chains.png", category="Figures", caption="../docs/report/fig8.rst"),
+    script:
+        "../scripts/figures/fig8_force_chains.py"
+
+
+rule fig9_switch_protocol:
+    input:
+        packing=packing_path(role("switch"), LARGEST, 1),
+        ensemble=ensemble_path(role("switch"), LARGEST),
+    output:
+        pdf="results/figures/fig9_switch_protocol.pdf",
+        png=report("results/figures/fig9_switch_protocol.png", category="Figures", caption="../docs/report/fig9.rst"),
+    script:
+        "../scripts/figures/fig9_switch_protocol.py"

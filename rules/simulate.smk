@@ -1,0 +1,23 @@
+# Packings: one netCDF file per condition, size and seed (src/engine).
+
+# several MPI ranks for one packing: LAMMPS on MPICH's mpiexec (from the venv)
+MPI_LAUNCH = f"mpiexec -n {config['mpi_ranks']} " if int(config.get("mpi_ranks", 1)) > 1 else ""
+
+rule packing:
+    output:
+        "results/packings/{condition}/N{n}/seed{seed}.nc",
+    params:
+        engine=engine_settings,
+        checkpoint="results/checkpoints/{condition}/N{n}/seed{seed}",
+    threads: config.get("mpi_ranks", 1)
+    resources:
+        mpi_ranks=config.get("mpi_ranks", 1),
+        runtime=24 * 60,
+        mem_mb=2000,
+    log:
+        "results/logs/packing/{condition}/N{n}/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/rules/packing/{condition}/N{n}/seed{seed}.tsv"
+    shell:
+        "{MPI_LAUNCH}python -m engine.simulate --engine-json '{params.engine}' --n-particles {wildcards.n} "
+        "--seed {wildcards.seed} --out {output} --checkpoint-dir {params.checkpoint} > {log} 2>&1"

@@ -1,0 +1,38 @@
+# Tables: packings.csv (needs only packings), exponents.csv and claims.md (need ensembles).
+
+
+rule packings_table:
+    input:
+        [packing_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+    output:
+        "results/summary/packings.csv",
+    params:
+        spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+    script:
+        "../scripts/packings_table.py"
+
+
+rule exponents_table:
+    input:
+        [ensemble_path(c, n) for c in CONDITIONS for n in SIZES],
+    output:
+        "results/summary/exponents.csv",
+    params:
+        conditions=[c for c in CONDITIONS for n in SIZES],
+    script:
+        "../scripts/exponents_table.py"
+
+
+rule claims:
+    input:
+        frictional=ensemble_path(role("frictional"), LARGEST),
+        frictional_B=ensemble_path(role("frictional_B"), LARGEST),
+        frictionless=ensemble_path(role("frictionless"), LARGEST),
+        switch=ensemble_path(role("switch"), LARGEST),
+    output:
+        report("results/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
+    params:
+        confidence=ANALYSIS.get("confidence", 0.95),
+        roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
+    script:
+        "../scripts/claims.py"

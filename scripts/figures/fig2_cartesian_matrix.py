@@ -1,0 +1,6 @@
+"""fig2: Cartesian stress autocorrelation matrix."""
+from pathlib import Path
+
+from analysis.figures import fig2_cartesian_matrix
+
+fig2_cartesian_matrix(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

@@ -1,0 +1,6 @@
+"""fig3: radial stress autocorrelation matrix."""
+from pathlib import Path
+
+from analysis.figures import fig3_radial_matrix
+
+fig3_radial_matrix(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

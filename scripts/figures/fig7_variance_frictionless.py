@@ -1,0 +1,6 @@
+"""fig7: pressure variance on circles without friction."""
+from pathlib import Path
+
+from analysis.figures import fig7_variance_frictionless
+
+fig7_variance_frictionless(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Set up the environment if needed, then run the study with Snakemake (extra arguments
+# go to Snakemake: --configfile config/ci.yaml, a target such as
+# results/figures/fig8_force_chains.pdf, --config samples=16, --profile profiles/slurm, ...).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+bash scripts/setup_env.sh
+export PATH="$PWD/.venv/bin:$PATH"
+has_profile=0
+for arg in "$@"; do
+  case "$arg" in --profile|--profile=*|--workflow-profile|--workflow-profile=*) has_profile=1 ;; esac
+done
+if [ "$has_profile" = 0 ]; then
+  set -- --profile profiles/default "$@"
+fi
+exec snakemake "$@"
