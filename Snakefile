@@ -9,9 +9,11 @@ from snakemake.utils import min_version, validate
 
 min_version("9.0")
 
-configfile: "config/config.yaml"
+import os
 
-validate(config, "config/schema.yaml")
+configfile: os.path.join(workflow.basedir, "config", "config.yaml")
+
+validate(config, os.path.join(workflow.basedir, "config", "schema.yaml"))
 
 include: "rules/common.smk"
 include: "rules/simulate.smk"
@@ -25,4 +27,5 @@ rule all:
         "results/summary/packings.csv",
         "results/summary/exponents.csv",
         "results/summary/claims.md",
+        "results/summary/provenance.md",
         expand("results/figures/{figure}.{ext}", figure=FIGURES, ext=("pdf", "png")),

@@ -6,11 +6,5 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bash scripts/setup_env.sh
 export PATH="$PWD/.venv/bin:$PATH"
-has_profile=0
-for arg in "$@"; do
-  case "$arg" in --profile|--profile=*|--workflow-profile|--workflow-profile=*) has_profile=1 ;; esac
-done
-if [ "$has_profile" = 0 ]; then
-  set -- --profile profiles/default "$@"
-fi
+# profiles/default is Snakemake's workflow profile: it is used unless --workflow-profile says otherwise
 exec snakemake "$@"

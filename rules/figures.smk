@@ -1,9 +1,17 @@
-# The paper's figures, in its order; each needs only what it draws.
+# The paper's figures, in its order; each needs only what it draws.  Each also takes
+# its script and the library's plotting module as inputs, so that editing (or touching)
+# them redraws the figures and nothing else.
+
+
+def figure_code(name):
+    return [os.path.join(workflow.basedir, "scripts", "figures", f"{name}.py"),
+            os.path.join(workflow.basedir, "src", "analysis", "figures.py")]
 
 
 rule fig1_fields:
     input:
-        spectrum_path(role("frictional"), LARGEST, 1),
+        code=figure_code("fig1_fields"),
+        data=spectrum_path(role("frictional"), LARGEST, 1),
     output:
         pdf="results/figures/fig1_fields.pdf",
         png=report("results/figures/fig1_fields.png", category="Figures", caption="../docs/report/fig1.rst"),
@@ -15,7 +23,8 @@ rule fig1_fields:
 
 rule fig2_cartesian_matrix:
     input:
-        ensemble_path(role("frictional"), LARGEST),
+        code=figure_code("fig2_cartesian_matrix"),
+        data=ensemble_path(role("frictional"), LARGEST),
     output:
         pdf="results/figures/fig2_cartesian_matrix.pdf",
         png=report("results/figures/fig2_cartesian_matrix.png", category="Figures", caption="../docs/report/fig2.rst"),
@@ -25,7 +34,8 @@ rule fig2_cartesian_matrix:
 
 rule fig3_radial_matrix:
     input:
-        ensemble_path(role("frictional"), LARGEST),
+        code=figure_code("fig3_radial_matrix"),
+        data=ensemble_path(role("frictional"), LARGEST),
     output:
         pdf="results/figures/fig3_radial_matrix.pdf",
         png=report("results/figures/fig3_radial_matrix.png", category="Figures", caption="../docs/report/fig3.rst"),
@@ -35,7 +45,8 @@ rule fig3_radial_matrix:
 
 rule fig4_off_diagonal:
     input:
-        ensemble_path(role("frictional"), LARGEST),
+        code=figure_code("fig4_off_diagonal"),
+        data=ensemble_path(role("frictional"), LARGEST),
     output:
         pdf="results/figures/fig4_off_diagonal.pdf",
         png=report("results/figures/fig4_off_diagonal.png", category="Figures", caption="../docs/report/fig4.rst"),
@@ -45,6 +56,7 @@ rule fig4_off_diagonal:
 
 rule fig5_pressure_torque:
     input:
+        code=figure_code("fig5_pressure_torque"),
         frictional=ensemble_path(role("frictional"), LARGEST),
         frictional_B=ensemble_path(role("frictional_B"), LARGEST),
         frictionless=ensemble_path(role("frictionless"), LARGEST),
@@ -57,7 +69,8 @@ rule fig5_pressure_torque:
 
 rule fig6_variance_frictional:
     input:
-        ensemble_path(role("frictional"), LARGEST),
+        code=figure_code("fig6_variance_frictional"),
+        data=ensemble_path(role("frictional"), LARGEST),
     output:
         pdf="results/figures/fig6_variance_frictional.pdf",
         png=report("results/figures/fig6_variance_frictional.png", category="Figures", caption="../docs/report/fig6.rst"),
@@ -67,7 +80,8 @@ rule fig6_variance_frictional:
 
 rule fig7_variance_frictionless:
     input:
-        ensemble_path(role("frictionless"), LARGEST),
+        code=figure_code("fig7_variance_frictionless"),
+        data=ensemble_path(role("frictionless"), LARGEST),
     output:
         pdf="results/figures/fig7_variance_frictionless.pdf",
         png=report("results/figures/fig7_variance_frictionless.png", category="Figures", caption="../docs/report/fig7.rst"),
@@ -77,6 +91,7 @@ rule fig7_variance_frictionless:
 
 rule fig8_force_chains:
     input:
+        code=figure_code("fig8_force_chains"),
         frictional=packing_path(role("frictional"), LARGEST, 1),
         frictionless=packing_path(role("frictionless"), LARGEST, 1),
     output:
@@ -88,6 +103,7 @@ rule fig8_force_chains:
 
 rule fig9_switch_protocol:
     input:
+        code=figure_code("fig9_switch_protocol"),
         packing=packing_path(role("switch"), LARGEST, 1),
         ensemble=ensemble_path(role("switch"), LARGEST),
     output:

@@ -36,3 +36,12 @@ rule claims:
         roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
     script:
         "../scripts/claims.py"
+
+
+rule provenance:
+    output:
+        report("results/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
+    params:
+        config=config,
+    script:
+        "../scripts/provenance.py"

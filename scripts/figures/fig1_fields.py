@@ -3,4 +3,4 @@ from pathlib import Path
 
 from analysis.figures import fig1_fields
 
-fig1_fields(snakemake.input[0], snakemake.params.cutoff, Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821
+fig1_fields(snakemake.input.data, snakemake.params.cutoff, Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

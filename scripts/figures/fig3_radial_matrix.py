@@ -3,4 +3,4 @@ from pathlib import Path
 
 from analysis.figures import fig3_radial_matrix
 
-fig3_radial_matrix(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821
+fig3_radial_matrix(snakemake.input.data, Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

@@ -3,4 +3,4 @@ from pathlib import Path
 
 from analysis.figures import fig4_off_diagonal
 
-fig4_off_diagonal(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821
+fig4_off_diagonal(snakemake.input.data, Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

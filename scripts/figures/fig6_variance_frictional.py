@@ -3,4 +3,4 @@ from pathlib import Path
 
 from analysis.figures import fig6_variance_frictional
 
-fig6_variance_frictional(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821
+fig6_variance_frictional(snakemake.input.data, Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

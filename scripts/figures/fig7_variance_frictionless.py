@@ -3,4 +3,4 @@ from pathlib import Path
 
 from analysis.figures import fig7_variance_frictionless
 
-fig7_variance_frictionless(snakemake.input[0], Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821
+fig7_variance_frictionless(snakemake.input.data, Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

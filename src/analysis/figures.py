@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
 from .fields import coarse_grained_fields  # noqa: E402
 from .force_chains import force_chains  # noqa: E402
@@ -41,6 +42,14 @@ def _save(fig, stem: Path) -> None:
         fig.savefig(tmp, dpi=200)
         os.replace(tmp, stem.with_suffix(f".{ext}"))
     plt.close(fig)
+
+
+def _log_axes(ax) -> None:
+    """Log-log axes with labels on the decades only (minor labels overlap)."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.yaxis.set_minor_formatter(NullFormatter())
 
 
 def _condition(ds: xr.Dataset) -> str:
@@ -109,6 +118,7 @@ def fig4_off_diagonal(ensemble: Path, stem: Path) -> None:
     ax.plot(k, c[0, 0], "k--", lw=1, label=r"$\mathring{C}_{11}$ (scale)")
     ax.axhline(0, color="gray", lw=0.5)
     ax.set_xscale("log")
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("k [1/length]")
     ax.set_ylabel(f"shell average [{ds['C_radial_shell'].attrs['units']}]")
     ax.set_title(f"Off-diagonal radial correlations ({_condition(ds)})", fontsize=8)
@@ -146,8 +156,7 @@ def fig5_pressure_torque(ensembles: dict[str, Path], stem: Path) -> None:
             right.errorbar(k, t, yerr=te, fmt="s", ms=3, color=color, capsize=1.5, label=_condition(ds))
             _power_line(right, ds, k, t, "torque_alpha", 1.0, color, "α")
     for ax in (left, right):
-        ax.set_xscale("log")
-        ax.set_yscale("log")
+        _log_axes(ax)
         ax.set_xlabel("k [1/length]")
         ax.legend(fontsize=6)
     left.set_ylabel(r"$\mathring{C}_{11}(k)$ [" + f"{STRESS}]$^2$ length$^2$")
@@ -164,8 +173,7 @@ def _variance_figure(ensemble: Path, stem: Path, title: str) -> None:
     ax.errorbar(r, v, yerr=e, fmt="o", ms=3, capsize=1.5, label="$V_P(R)$")
     _power_line(ax, ds, r, v, "eta", -1.0, "C3", "η")
     ax.plot(r, v[0] * (r / r[0]) ** -2.0, ":", color="gray", lw=0.8, label=r"$R^{-2}$ (normal)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    _log_axes(ax)
     ax.set_xlabel("R [length]")
     ax.set_ylabel(f"$V_P(R)$ [({STRESS})$^2$]")
     ax.set_title(f"{title}\n({_condition(ds)}, {ds.attrs['n_samples']} samples)", fontsize=8)
@@ -217,8 +225,7 @@ def fig9_switch_protocol(packing: Path, ensemble: Path, stem: Path) -> None:
     c, e = ds["C_radial_shell"].values[0, 0], ds["C_radial_shell_error"].values[0, 0]
     right.errorbar(k, c, yerr=e, fmt="o", ms=3, capsize=1.5, label=_condition(ds))
     _power_line(right, ds, k, c, "nu", -1.0, "C3", "ν")
-    right.set_xscale("log")
-    right.set_yscale("log")
+    _log_axes(right)
     right.set_xlabel("k [1/length]")
     right.set_ylabel(r"$\mathring{C}_{11}(k)$ [" + f"{STRESS}]$^2$ length$^2$")
     right.set_title("(b) pressure autocorrelation", fontsize=9)

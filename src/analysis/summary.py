@@ -129,3 +129,34 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     tmp = out.with_name(out.name + ".tmp")
     tmp.write_text("\n".join(lines) + "\n")
     os.replace(tmp, out)
+
+
+def provenance_markdown(config: dict, out: Path) -> None:
+    """Software versions, the workflow's git commit and the run's configuration."""
+    import platform
+    import subprocess
+    from importlib.metadata import PackageNotFoundError, version
+
+    import yaml
+
+    lines = ["# Provenance", "", f"- Python {platform.python_version()} on {platform.platform()}"]
+    for package in ("stress-correlations", "lammps", "mpich", "numpy", "scipy", "xarray", "netCDF4", "finufft",
+                    "matplotlib", "snakemake"):
+        try:
+            lines.append(f"- {package} {version(package)}")
+        except PackageNotFoundError:
+            lines.append(f"- {package}: not installed")
+    try:
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
+                                cwd=Path(__file__).resolve().parent).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain"], capture_output=True, text=True,
+                               cwd=Path(__file__).resolve().parent).stdout.strip()
+        lines.append(f"- workflow commit {commit}{' (with uncommitted changes)' if dirty else ''}")
+    except (OSError, subprocess.CalledProcessError):
+        lines.append("- workflow commit: unknown (not a git checkout)")
+    lines += ["", "## Configuration", "", "```yaml", yaml.safe_dump(dict(config), sort_keys=False).rstrip(), "```"]
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    os.replace(tmp, out)

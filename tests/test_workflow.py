@@ -1,0 +1,98 @@
+"""The Snakemake workflow: DAGs of the shipped configs, SLURM profile, the ci study end to
+end, nothing to redo on a second run, figures alone after a figure script changes, and
+bad configs refused before any job runs."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+WORKFLOW_FILES = ("Snakefile", "rules", "scripts", "config", "docs", "profiles", "envs")
+OUTPUTS = [
+    "results/summary/packings.csv", "results/summary/exponents.csv", "results/summary/claims.md",
+    "results/summary/provenance.md",
+    *[f"results/figures/{name}.{ext}" for name in (
+        "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
+        "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol")
+      for ext in ("pdf", "png")],
+]
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    env = dict(os.environ, PATH=f"{Path(sys.prefix) / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}")
+    result = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *args], cwd=workdir, env=env,
+                            capture_output=True, text=True, timeout=1800)
+    if check and result.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{result.stdout[-4000:]}\n{result.stderr[-4000:]}")
+    return result
+
+
+@pytest.fixture(scope="module")
+def project(tmp_path_factory) -> Path:
+    """A copy of the workflow (the library is the installed one)."""
+    target = tmp_path_factory.mktemp("study")
+    for name in WORKFLOW_FILES:
+        source = ROOT / name
+        (shutil.copytree if source.is_dir() else shutil.copy2)(source, target / name)
+    (target / "src" / "analysis").mkdir(parents=True)
+    shutil.copy2(ROOT / "src" / "analysis" / "figures.py", target / "src" / "analysis" / "figures.py")
+    return target
+
+
+@pytest.mark.parametrize("config", ["config/config.yaml", "config/ci.yaml", "config/paper.yaml"])
+def test_dag_of_every_shipped_config_builds(project, config):
+    result = snakemake(project, "-n", "--configfile", config)
+    assert "packing" in result.stdout and "fig9_switch_protocol" in result.stdout
+
+
+def test_slurm_profile_is_accepted(project):
+    result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--profile", "profiles/slurm")
+    assert "fig1_fields" in result.stdout
+
+
+def test_one_figure_needs_only_its_inputs(project):
+    result = snakemake(project, "-n", "results/figures/fig8_force_chains.pdf", "--configfile", "config/ci.yaml")
+    assert "packing" in result.stdout
+    assert "spectrum" not in result.stdout and "ensemble" not in result.stdout
+
+
+@pytest.mark.parametrize("change,key", [
+    ("samples: 1", "samples"),
+    ("conditions: [{name: x, mu: -1, model: A, protocol: standard}]", "mu"),
+    ("conditions: [{name: x, mu: 1, model: C, protocol: standard}]", "model"),
+    ("sizes: [63]", "sizes"),
+    ("colour: red", "colour"),
+])
+def test_bad_config_fails_before_any_job(project, change, key):
+    bad = project / "bad.yaml"
+    bad.write_text((project / "config" / "ci.yaml").read_text() + f"\n{change}\n")
+    result = snakemake(project, "-n", "--configfile", "bad.yaml", check=False)
+    assert result.returncode != 0
+    output = result.stdout + result.stderr
+    assert key in output and "validat" in output.lower()
+    assert not (project / "results").exists()
+
+
+def test_ci_study_end_to_end(project):
+    snakemake(project, "--configfile", "config/ci.yaml")
+    for path in OUTPUTS:
+        assert (project / path).stat().st_size > 0, path
+    assert len(list((project / "results" / "packings").rglob("*.nc"))) == 12
+    # nothing to do a second time
+    again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
+    assert "Nothing to be done" in again.stdout + again.stderr
+    # touching one figure script redraws that figure only
+    os.utime(project / "scripts" / "figures" / "fig4_off_diagonal.py")
+    touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
+    assert "fig4_off_diagonal" in touched.stdout
+    for rule in ("packing", "spectrum", "ensemble", "fig1_fields", "claims"):
+        assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
+    # the report
+    snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
+    assert (project / "results" / "report.html").stat().st_size > 10000
