@@ -13,6 +13,8 @@ rule spectrum:
         "results/logs/spectrum/{condition}/N{n}/seed{seed}.log",
     benchmark:
         "results/benchmarks/rules/spectrum/{condition}/N{n}/seed{seed}.tsv"
+    conda:
+        STUDY_ENV
     shell:
         "python -m analysis.spectrum_file {input} {output} --n-max {params.n_max} "
         "--tolerance {params.tolerance} > {log} 2>&1"
@@ -33,6 +35,8 @@ rule ensemble:
         "results/logs/ensemble/{condition}/N{n}.log",
     benchmark:
         "results/benchmarks/rules/ensemble/{condition}/N{n}.tsv"
+    conda:
+        STUDY_ENV
     shell:
         "python -m analysis.ensemble {input} --out {output} --nu-window {params.nu_window} "
         "--eta-window {params.eta_window} --n-radii {params.radii} --confidence {params.confidence} "

@@ -2,6 +2,9 @@
 
 import json
 
+# conda environment for --sdm conda (the README's set-up uses .venv instead)
+STUDY_ENV = "../envs/study.yaml"
+
 CONDITIONS = {c["name"]: c for c in config["conditions"]}
 SIZES = [int(n) for n in config["sizes"]]
 SEEDS = list(range(1, int(config["samples"]) + 1))

@@ -17,6 +17,8 @@ rule fig1_fields:
         png=report("results/figures/fig1_fields.png", category="Figures", caption="../docs/report/fig1.rst"),
     params:
         cutoff=ANALYSIS.get("field_cutoff", 2.0),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig1_fields.py"
 
@@ -28,6 +30,8 @@ rule fig2_cartesian_matrix:
     output:
         pdf="results/figures/fig2_cartesian_matrix.pdf",
         png=report("results/figures/fig2_cartesian_matrix.png", category="Figures", caption="../docs/report/fig2.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig2_cartesian_matrix.py"
 
@@ -39,6 +43,8 @@ rule fig3_radial_matrix:
     output:
         pdf="results/figures/fig3_radial_matrix.pdf",
         png=report("results/figures/fig3_radial_matrix.png", category="Figures", caption="../docs/report/fig3.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig3_radial_matrix.py"
 
@@ -50,6 +56,8 @@ rule fig4_off_diagonal:
     output:
         pdf="results/figures/fig4_off_diagonal.pdf",
         png=report("results/figures/fig4_off_diagonal.png", category="Figures", caption="../docs/report/fig4.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig4_off_diagonal.py"
 
@@ -63,6 +71,8 @@ rule fig5_pressure_torque:
     output:
         pdf="results/figures/fig5_pressure_torque.pdf",
         png=report("results/figures/fig5_pressure_torque.png", category="Figures", caption="../docs/report/fig5.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig5_pressure_torque.py"
 
@@ -74,6 +84,8 @@ rule fig6_variance_frictional:
     output:
         pdf="results/figures/fig6_variance_frictional.pdf",
         png=report("results/figures/fig6_variance_frictional.png", category="Figures", caption="../docs/report/fig6.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig6_variance_frictional.py"
 
@@ -85,6 +97,8 @@ rule fig7_variance_frictionless:
     output:
         pdf="results/figures/fig7_variance_frictionless.pdf",
         png=report("results/figures/fig7_variance_frictionless.png", category="Figures", caption="../docs/report/fig7.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig7_variance_frictionless.py"
 
@@ -97,6 +111,8 @@ rule fig8_force_chains:
     output:
         pdf="results/figures/fig8_force_chains.pdf",
         png=report("results/figures/fig8_force_chains.png", category="Figures", caption="../docs/report/fig8.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig8_force_chains.py"
 
@@ -109,5 +125,7 @@ rule fig9_switch_protocol:
     output:
         pdf="results/figures/fig9_switch_protocol.pdf",
         png=report("results/figures/fig9_switch_protocol.png", category="Figures", caption="../docs/report/fig9.rst"),
+    conda:
+        STUDY_ENV
     script:
         "../scripts/figures/fig9_switch_protocol.py"

@@ -18,6 +18,8 @@ rule packing:
         "results/logs/packing/{condition}/N{n}/seed{seed}.log",
     benchmark:
         "results/benchmarks/rules/packing/{condition}/N{n}/seed{seed}.tsv"
+    conda:
+        STUDY_ENV
     shell:
         "{MPI_LAUNCH}python -m engine.simulate --engine-json '{params.engine}' --n-particles {wildcards.n} "
         "--seed {wildcards.seed} --out {output} --checkpoint-dir {params.checkpoint} > {log} 2>&1"

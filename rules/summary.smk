@@ -8,6 +8,8 @@ rule packings_table:
         "results/summary/packings.csv",
     params:
         spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+    conda:
+        STUDY_ENV
     script:
         "../scripts/packings_table.py"
 
@@ -19,6 +21,8 @@ rule exponents_table:
         "results/summary/exponents.csv",
     params:
         conditions=[c for c in CONDITIONS for n in SIZES],
+    conda:
+        STUDY_ENV
     script:
         "../scripts/exponents_table.py"
 
@@ -34,6 +38,8 @@ rule claims:
     params:
         confidence=ANALYSIS.get("confidence", 0.95),
         roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
+    conda:
+        STUDY_ENV
     script:
         "../scripts/claims.py"
 
@@ -43,5 +49,7 @@ rule provenance:
         report("results/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
     params:
         config=config,
+    conda:
+        STUDY_ENV
     script:
         "../scripts/provenance.py"

@@ -94,3 +94,23 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
     ds = read_packing(out)
     assert ds.attrs["max_force_residual"] <= 1e-8
     assert abs(ds.attrs["pressure"] / ds.attrs["target_pressure"] - 1) <= 0.05
+
+
+def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
+    """Rebuilding the neighbour list (and sorting atoms) every step changes nothing."""
+    def run(every_step: bool):
+        state = random_overlapping_state(seed=9, history_scale=0.01)
+        state.velocities *= 0.2
+        lmp = lammps_with(state, law("B", mu=0.5), timestep=1e-5)
+        if every_step:
+            lmp.command("neigh_modify every 1 delay 0 check no")
+            lmp.command("atom_modify sort 1 0.5")
+        lmp.command("run 300")
+        result = read_forces(lmp)[0], read_state(lmp)
+        lmp.close()
+        return result
+
+    (f_default, s_default), (f_rebuilt, s_rebuilt) = run(False), run(True)
+    assert np.max(np.abs(f_default - f_rebuilt)) < 1e-11 * np.max(np.abs(f_default))
+    pairs = find_overlapping_pairs(s_default.positions, s_default.radii, s_default.box)
+    assert np.max(np.abs(s_default.pair_shear(pairs) - s_rebuilt.pair_shear(pairs))) < 1e-13

@@ -121,6 +121,8 @@ def dataset(**changes) -> xr.Dataset:
     ({"box_length_y": 6.0}, "not square"),
     ({"force": np.array([[np.nan, 0.0]])}, "force has NaN"),
     ({"contact_j": np.array([2])}, "outside"),
+    ({"box_length_x": 1.5, "box_length_y": 1.5}, "outside the cell"),
+    ({"branch": np.array([[-0.7, 0.1]])}, "minimum image"),
 ])
 def test_bad_packings_are_refused(changes, message):
     network_from_dataset(dataset())  # the unchanged one is fine

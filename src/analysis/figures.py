@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
-from matplotlib.ticker import NullFormatter  # noqa: E402
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
 from .fields import coarse_grained_fields  # noqa: E402
 from .force_chains import force_chains  # noqa: E402
@@ -44,12 +44,18 @@ def _save(fig, stem: Path) -> None:
     plt.close(fig)
 
 
+def _log_axis(axis) -> None:
+    """Ticks labelled at 1, 2, 5 x 10^n (a short log range has no decade to label)."""
+    axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def _log_axes(ax) -> None:
-    """Log-log axes with labels on the decades only (minor labels overlap)."""
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.yaxis.set_minor_formatter(NullFormatter())
+    _log_axis(ax.xaxis)
+    _log_axis(ax.yaxis)
 
 
 def _condition(ds: xr.Dataset) -> str:
@@ -113,15 +119,18 @@ def fig4_off_diagonal(ensemble: Path, stem: Path) -> None:
     k = ds["shell_k"].values
     c, e = ds["C_radial_shell"].values, ds["C_radial_shell_error"].values
     fig, ax = plt.subplots(figsize=(5, 3.6), constrained_layout=True)
-    for a, b in ((0, 2), (0, 3), (1, 2), (1, 3)):
-        ax.errorbar(k, c[a, b], yerr=e[a, b], fmt="o-", ms=3, capsize=2, label=f"$\\mathring{{C}}_{{{a + 1}{b + 1}}}$")
-    ax.plot(k, c[0, 0], "k--", lw=1, label=r"$\mathring{C}_{11}$ (scale)")
+    scale = c[0, 0]
+    # under balance (Eq. mech) the four coincide; distinct markers show that they do
+    for (a, b), style in zip(((0, 2), (0, 3), (1, 2), (1, 3)), ("o-", "s--", "^:", "x-."), strict=True):
+        ax.errorbar(k, c[a, b] / scale, yerr=e[a, b] / scale, fmt=style, ms=4, capsize=2, mfc="none",
+                    label=f"$\\mathring{{C}}_{{{a + 1}{b + 1}}}$")
     ax.axhline(0, color="gray", lw=0.5)
     ax.set_xscale("log")
-    ax.xaxis.set_minor_formatter(NullFormatter())
+    _log_axis(ax.xaxis)
     ax.set_xlabel("k [1/length]")
-    ax.set_ylabel(f"shell average [{ds['C_radial_shell'].attrs['units']}]")
-    ax.set_title(f"Off-diagonal radial correlations ({_condition(ds)})", fontsize=8)
+    ax.set_ylabel(r"shell average / $\mathring{C}_{11}$")
+    ax.set_title(f"Off-diagonal radial correlations, relative to the pressure's\n({_condition(ds)}, "
+                 f"{ds.attrs['n_samples']} samples; error bars: standard errors)", fontsize=8)
     ax.legend(fontsize=7)
     _save(fig, stem)
 

@@ -84,6 +84,17 @@ def network_from_dataset(ds: xr.Dataset, box_tolerance: float = 1e-12) -> Contac
         if not np.all(np.isfinite(values)):
             bad = int(np.argwhere(~np.isfinite(values))[0][0])
             raise PackingError(f"{name} has NaN or infinite values (first at index {bad})")
+    outside = np.any((positions < 0) | (positions >= lx), axis=1)
+    if outside.any():
+        raise PackingError(f"{int(outside.sum())} positions lie outside the cell [0, {lx}) (first: particle "
+                           f"{int(np.argmax(outside))}); box and positions do not match")
+    # the branch must be the minimum image of r_i - r_j in this cell
+    d = positions[i] - positions[j]
+    d -= lx * np.round(d / lx)
+    mismatch = np.max(np.abs(d - branch))
+    if mismatch > 1e-8 * lx:
+        raise PackingError(f"branch vectors differ from the minimum image of r_i - r_j by up to {mismatch:.3g}; "
+                           "box, positions and contacts do not match")
     return ContactNetwork(positions=positions, contact_i=i.astype(np.int64), contact_j=j.astype(np.int64),
                           branch=branch, force=force, box_length=lx)
 
