@@ -27,7 +27,7 @@ from analysis.variance import pressure_variance
 from engine.contact_law import evaluate_contacts, find_overlapping_pairs
 from engine.params import engine_parameters
 
-TOLERANCES = (1e-3, 1e-6, 1e-9, 1e-12, 1e-14)
+TOLERANCES = (1e-3, 1e-6, 1e-9, 1e-10, 1e-11, 1e-12, 1e-14)
 
 
 def dense_network(n: int) -> ContactNetwork:
