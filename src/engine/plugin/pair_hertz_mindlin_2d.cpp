@@ -16,7 +16,6 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -207,7 +206,10 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
       const double rsq = dx * dx + dy * dy;
       const double radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) {    // not in contact: Dt restarts at 0 (NaN falls through, flagged below)
-        if (update_history) shear_i[jj] = 0.0, touch_i[jj] = 0;
+        if (update_history) {
+          shear_i[jj] = 0.0;
+          touch_i[jj] = 0;
+        }
         continue;
       }
       // Every quantity below is exactly antisymmetric or symmetric under i <-> j in
@@ -261,7 +263,10 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
 
       if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
 
-      if (update_history) shear_i[jj] = s, touch_i[jj] = 1;
+      if (update_history) {
+        shear_i[jj] = s;
+        touch_i[jj] = 1;
+      }
 
       const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // F_ij, force on i from j
       const double tau = -0.5 * r * fs;                              // Eq. (total), on both
