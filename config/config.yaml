@@ -1,5 +1,5 @@
 # The default, embedded study: every figure and table on a 2-core laptop in about
-# 10-20 minutes (measured: see README).  Small systems (N = 128 and 256 disks, 12
+# 15-20 minutes (measured: see README).  Small systems (N = 128 and 256 disks, 10
 # samples per condition) with a fast compression schedule: 0.01 strain per cycle at
 # 5e-6 per MD step instead of the paper's 5e-3 at 5e-8, and adaptive relaxations.
 # For the paper's scale use config/paper.yaml on a cluster.
@@ -21,7 +21,7 @@ conditions:
   - {name: frictionless, mu: 0.0, model: A, protocol: standard}
   - {name: switch, mu: 1.0, model: A, protocol: friction_switch}
 sizes: [128, 256]
-samples: 12
+samples: 10
 analysis:
   n_max: 16
   nu_window: [0.4, 2.5]         # [1/length] lowest shells of the N = 256 cells (L ~ 14)
