@@ -30,6 +30,14 @@ def _write_csv_atomically(rows: list[dict], columns: list[str], out: Path) -> No
     os.replace(tmp, out)
 
 
+def _write_lines_atomically(lines: list[str], out: Path) -> None:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    os.replace(tmp, out)
+
+
 def _attrs(path: Path) -> tuple[dict, dict]:
     with xr.open_dataset(path, engine="netcdf4") as ds:
         return dict(ds.attrs), dict(ds.sizes)
@@ -124,11 +132,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     diag = np.max(np.abs(c[0, 0] - c[1, 1]) / np.hypot(e[0, 0], e[1, 1]))
     row("C̊₁₁ = C̊₁₂ = C̊₂₂ and C̊₃₃ = C̊₃₄ = C̊₄₄ (Eq. axial3)", frictional,
         f"largest |C̊₁₁ − C̊₂₂| over its standard error: {diag:.1f}")
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    os.replace(tmp, out)
+    _write_lines_atomically(lines, out)
 
 
 def provenance_markdown(config: dict, out: Path) -> None:
@@ -155,8 +159,4 @@ def provenance_markdown(config: dict, out: Path) -> None:
     except (OSError, subprocess.CalledProcessError):
         lines.append("- workflow commit: unknown (not a git checkout)")
     lines += ["", "## Configuration", "", "```yaml", yaml.safe_dump(dict(config), sort_keys=False).rstrip(), "```"]
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    os.replace(tmp, out)
+    _write_lines_atomically(lines, out)
