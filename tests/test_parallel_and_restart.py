@@ -95,6 +95,17 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
     assert ds.attrs["max_force_residual"] <= 1e-8
     assert abs(ds.attrs["pressure"] / ds.attrs["target_pressure"] - 1) <= 0.05
 
+    # the same run without interruption gives the same packing, bit for bit: a resumed
+    # run restarts from the checkpoint of a finished cycle, and every cycle starts its
+    # LAMMPS run afresh (neighbour lists rebuilt) in both cases
+    straight = tmp_path / "straight.nc"
+    uninterrupted = [straight if part == str(out) else part for part in command]
+    uninterrupted[uninterrupted.index(str(ckpt))] = str(tmp_path / "ckpt_straight")
+    subprocess.run([str(part) for part in uninterrupted], check=True, capture_output=True, timeout=300)
+    reference = read_packing(straight)
+    for name in ("position", "force", "tangential_displacement", "net_force"):
+        assert np.array_equal(ds[name].values, reference[name].values), name
+
 
 def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
     """Rebuilding the neighbour list (and sorting atoms) every step changes nothing."""
