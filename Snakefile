@@ -29,3 +29,6 @@ rule all:
         "results/summary/claims.md",
         "results/summary/provenance.md",
         expand("results/figures/{figure}.{ext}", figure=FIGURES, ext=("pdf", "png")),
+
+
+include: "rules/benchmarks.smk"  # ./study.sh benchmarks (after `all`: it times the whole study)

@@ -7,6 +7,7 @@ second and the ratio plugin / stock.
 
     python benchmarks/engine_throughput.py [--n 6400] [--steps 4000]
     mpiexec -n 2 python benchmarks/engine_throughput.py      # the same on 2 ranks
+    python benchmarks/engine_throughput.py --out table.csv   # also as a CSV table
 """
 
 from __future__ import annotations
@@ -14,9 +15,11 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 
+from analysis.outputs import write_csv
 from engine.contact_law import find_overlapping_pairs
 from engine.initial_state import random_start
 from engine.lammps_system import DiskState, create_system, read_state
@@ -37,12 +40,12 @@ def dense_packing(n: int, seed: int):
     lmp.command("unfix squeeze")
     lmp.command("run 5000")
     dense = read_state(lmp)
-    rank = int(lmp.extract_setting("world_rank"))
+    rank, nprocs = int(lmp.extract_setting("world_rank")), int(lmp.extract_setting("world_size"))
     lmp.close()
     # store the grains in spatial order, as LAMMPS's own atom sorting would, so that
     # neither style is timed on a memory layout that it would sort away later
     order = np.lexsort((dense.positions[:, 0] // 1.0, dense.positions[:, 1] // 1.0))
-    return DiskState(positions=dense.positions[order], radii=dense.radii[order], box=dense.box), rank
+    return DiskState(positions=dense.positions[order], radii=dense.radii[order], box=dense.box), rank, nprocs
 
 
 def throughput(state, style: str, steps: int) -> float:
@@ -69,8 +72,9 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=6400)
     parser.add_argument("--steps", type=int, default=4000)
     parser.add_argument("--repeats", type=int, default=3, help="alternate the styles this many times")
+    parser.add_argument("--out", type=Path, help="also write the table here (CSV)")
     args = parser.parse_args()
-    state, rank = dense_packing(args.n, seed=1)
+    state, rank, nprocs = dense_packing(args.n, seed=1)
     styles = ["stock gran/hertz/history", "plugin model A", "plugin model B"]
     results: dict[str, list[float]] = {s: [] for s in styles}
     for _ in range(args.repeats):
@@ -86,6 +90,11 @@ def main() -> None:
         for style in styles:
             best = max(results[style])
             print(f"{style:28s} {best:14.4g} {best / stock:15.3f}")
+        if args.out:
+            rows = [{"pair_style": style, "ranks": nprocs, "n_particles": args.n, "phi": phi, "z": z,
+                     "steps": args.steps, "atom_steps_per_second": max(results[style]),
+                     "ratio_to_stock": max(results[style]) / stock} for style in styles]
+            write_csv(rows, list(rows[0]), args.out)
 
 
 if __name__ == "__main__":

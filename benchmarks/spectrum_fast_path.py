@@ -13,7 +13,6 @@ the error max|fast - direct| / max|direct| over the 4 components and the full
 from __future__ import annotations
 
 import argparse
-import csv
 import time
 from pathlib import Path
 
@@ -22,6 +21,7 @@ import numpy as np
 from analysis.balance import balance_residuals
 from analysis.fields import coarse_grained_fields
 from analysis.network import ContactNetwork
+from analysis.outputs import save_figure, write_csv
 from analysis.spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 from analysis.variance import pressure_variance
 from engine.contact_law import evaluate_contacts, find_overlapping_pairs
@@ -36,7 +36,7 @@ def dense_network(n: int) -> ContactNetwork:
     sys.path.insert(0, str(Path(__file__).parent))
     from engine_throughput import dense_packing
 
-    state, _ = dense_packing(n, seed=2)
+    state = dense_packing(n, seed=2)[0]
     p = engine_parameters()
     pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii, state.box,
@@ -87,11 +87,10 @@ def main() -> None:
     seconds, _ = timed(per_sample)
     print(f"per-sample analysis (spectrum 1e-12, balance checks, 4 fields, V_P at 16 radii): {seconds:.3f} s")
 
-    args.out.mkdir(parents=True, exist_ok=True)
-    with open(args.out / "spectrum_fast_path.csv", "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=["method", "tolerance", "seconds", "error"])
-        writer.writeheader()
-        writer.writerows(rows)
+    for row in rows:
+        row["speed_up"] = direct_seconds / row["seconds"]
+    rows.append({"method": "per-sample analysis", "tolerance": 1e-12, "seconds": seconds})
+    write_csv(rows, ["method", "tolerance", "seconds", "error", "speed_up"], args.out / "spectrum_fast_path.csv")
     import matplotlib
 
     matplotlib.use("Agg")
@@ -108,8 +107,7 @@ def main() -> None:
     ax.set_ylabel("max relative error vs direct sum")
     ax.set_title(f"Hardy spectrum, N = {args.n}, {network.n_contacts} contacts, {2 * args.n_max + 1}$^2$ k", fontsize=8)
     ax.legend(fontsize=7)
-    fig.savefig(args.out / "spectrum_fast_path.png", dpi=150)
-    fig.savefig(args.out / "spectrum_fast_path.pdf")
+    save_figure(fig, args.out / "spectrum_fast_path")
     print(f"wrote {args.out / 'spectrum_fast_path.csv'} and .png/.pdf")
 
 

@@ -34,6 +34,10 @@ properties:
     type: integer
     minimum: 1
     default: 1
+  benchmarks_config:
+    description: settings of the benchmark target (`benchmarks`), relative to the workflow folder
+    type: string
+    default: config/benchmarks.yaml
   figures:
     description: which condition plays which role in the paper's figures
     type: object

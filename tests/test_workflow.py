@@ -4,6 +4,7 @@ bad configs refused before any job runs."""
 
 from __future__ import annotations
 
+import csv
 import os
 import shutil
 import subprocess
@@ -13,7 +14,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-WORKFLOW_FILES = ("Snakefile", "rules", "scripts", "config", "docs", "profiles", "envs")
+WORKFLOW_FILES = ("Snakefile", "rules", "scripts", "config", "docs", "profiles", "envs", "benchmarks")
 OUTPUTS = [
     "results/summary/packings.csv", "results/summary/exponents.csv", "results/summary/claims.md",
     "results/summary/provenance.md",
@@ -49,6 +50,13 @@ def project(tmp_path_factory) -> Path:
 def test_dag_of_every_shipped_config_builds(project, config):
     result = snakemake(project, "-n", "--configfile", config)
     assert "packing" in result.stdout and "fig9_switch_protocol" in result.stdout
+
+
+def test_dag_of_the_benchmark_target_builds(project):
+    result = snakemake(project, "-n", "benchmarks")
+    for rule in ("bench_run", "bench_sweep", "bench_fast_path", "bench_throughput", "bench_large_n", "bench_samples",
+                 "bench_study_rules", "packing"):
+        assert rule in result.stdout, rule
 
 
 def test_slurm_profile_is_accepted(project):
@@ -96,3 +104,32 @@ def test_ci_study_end_to_end(project):
     # the report
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
     assert (project / "results" / "report.html").stat().st_size > 10000
+
+
+def test_tiny_benchmark_target_end_to_end(project):
+    """Every benchmark table of config/benchmarks_ci.yaml, after the ci study (its packings are reused)."""
+    snakemake(project, "benchmarks", "--configfile", "config/ci.yaml", "--config",
+              "benchmarks_config=config/benchmarks_ci.yaml")
+    bench = project / "results" / "benchmarks"
+    tables = {path.stem: read_table(path) for path in bench.glob("*.csv")}
+    assert set(tables) == {"timestep", "timestep_unchecked", "schedule", "tolerance", "spectrum_fast_path",
+                           "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules"}
+    for sweep in ("timestep", "schedule", "tolerance"):
+        assert (bench / f"{sweep}.pdf").stat().st_size > 0
+        reference = tables[sweep][0]
+        assert float(reference["d_phi"]) == 0.0 and int(reference["ok"]) == int(reference["runs"]) > 0
+    # the unchecked point blows up, and the record says why instead of failing the target
+    unchecked = tables["timestep_unchecked"][-1]
+    assert int(unchecked["ok"]) == 0 and any(
+        cause in unchecked["failures"] for cause in ("runaway overlap", "non-finite", "Lost atoms"))
+    stock, plugin_a, plugin_b = tables["throughput_1rank"]
+    assert float(stock["ratio_to_stock"]) == 1.0 and float(plugin_a["atom_steps_per_second"]) > 0
+    rules = {row["rule"]: row for row in tables["study_rules"]}
+    assert int(rules["packing"]["jobs"]) == 12 and float(rules["packing"]["wall_total_s"]) > 0
+    summary = (bench / "summary.md").read_text()
+    assert "## Timestep" in summary and "gran/hertz/history" in summary
+
+
+def read_table(path: Path) -> list[dict]:
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))

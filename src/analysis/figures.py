@@ -7,7 +7,6 @@ Each ``figN`` function takes input paths and an output stem and writes ``stem.pd
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import matplotlib
@@ -22,6 +21,7 @@ from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: 
 from .fields import coarse_grained_fields  # noqa: E402
 from .force_chains import force_chains  # noqa: E402
 from .network import load_network  # noqa: E402
+from .outputs import save_figure  # noqa: E402
 from .spectrum import Spectrum  # noqa: E402
 from .spectrum_file import complex_values  # noqa: E402
 
@@ -32,16 +32,6 @@ STRESS = "force/length"
 def _open(path: Path) -> xr.Dataset:
     with xr.open_dataset(path, engine="netcdf4") as ds:
         return ds.load()
-
-
-def _save(fig, stem: Path) -> None:
-    stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    for ext in ("pdf", "png"):
-        tmp = stem.with_name(f".{stem.name}.tmp.{ext}")
-        fig.savefig(tmp, dpi=200)
-        os.replace(tmp, stem.with_suffix(f".{ext}"))
-    plt.close(fig)
 
 
 def _log_axis(axis) -> None:
@@ -77,7 +67,7 @@ def fig1_fields(spectrum_file: Path, cutoff: float, stem: Path) -> None:
         ax.set_ylabel("y [length]")
         fig.colorbar(image, ax=ax, label=f"{LABELS[a]} [{STRESS}]", shrink=0.85)
     fig.suptitle(f"Coarse-grained stress fields ({_condition(ds)}, seed {ds.attrs.get('seed')})", fontsize=9)
-    _save(fig, stem)
+    save_figure(fig, stem)
 
 
 def _matrix_figure(ds: xr.Dataset, name: str, title: str, stem: Path, scale4: float = 3.0) -> None:
@@ -100,7 +90,7 @@ def _matrix_figure(ds: xr.Dataset, name: str, title: str, stem: Path, scale4: fl
                 ax.set_ylabel(r"$k_y$ [1/length]", fontsize=7)
     fig.colorbar(image, ax=axes, shrink=0.6, label=f"C [{ds[name].attrs['units']}] (entries with σ4 × {scale4:g})")
     fig.suptitle(f"{title} ({_condition(ds)}, {ds.attrs['n_samples']} samples)", fontsize=9)
-    _save(fig, stem)
+    save_figure(fig, stem)
 
 
 def fig2_cartesian_matrix(ensemble: Path, stem: Path) -> None:
@@ -132,7 +122,7 @@ def fig4_off_diagonal(ensemble: Path, stem: Path) -> None:
     ax.set_title(f"Off-diagonal radial correlations, relative to the pressure's\n({_condition(ds)}, "
                  f"{ds.attrs['n_samples']} samples; error bars: standard errors)", fontsize=8)
     ax.legend(fontsize=7)
-    _save(fig, stem)
+    save_figure(fig, stem)
 
 
 def _power_line(ax, ds: xr.Dataset, k: np.ndarray, y: np.ndarray, name: str, sign: float, color, label: str) -> None:
@@ -172,7 +162,7 @@ def fig5_pressure_torque(ensembles: dict[str, Path], stem: Path) -> None:
     left.set_title("(a) pressure autocorrelation", fontsize=9)
     right.set_ylabel(r"$\mathring{C}_{44}(k)$ [" + f"{STRESS}]$^2$ length$^2$")
     right.set_title("(b) torque-density autocorrelation", fontsize=9)
-    _save(fig, stem)
+    save_figure(fig, stem)
 
 
 def _variance_figure(ensemble: Path, stem: Path, title: str) -> None:
@@ -187,7 +177,7 @@ def _variance_figure(ensemble: Path, stem: Path, title: str) -> None:
     ax.set_ylabel(f"$V_P(R)$ [({STRESS})$^2$]")
     ax.set_title(f"{title}\n({_condition(ds)}, {ds.attrs['n_samples']} samples)", fontsize=8)
     ax.legend(fontsize=7)
-    _save(fig, stem)
+    save_figure(fig, stem)
 
 
 def fig6_variance_frictional(ensemble: Path, stem: Path) -> None:
@@ -222,7 +212,7 @@ def fig8_force_chains(frictional: Path, frictionless: Path, stem: Path) -> None:
     fig, axes = plt.subplots(1, 2, figsize=(9, 4.8), constrained_layout=True)
     _chains_panel(axes[0], frictional, "(a) with friction")
     _chains_panel(axes[1], frictionless, "(b) without friction")
-    _save(fig, stem)
+    save_figure(fig, stem)
 
 
 def fig9_switch_protocol(packing: Path, ensemble: Path, stem: Path) -> None:
@@ -239,4 +229,4 @@ def fig9_switch_protocol(packing: Path, ensemble: Path, stem: Path) -> None:
     right.set_ylabel(r"$\mathring{C}_{11}(k)$ [" + f"{STRESS}]$^2$ length$^2$")
     right.set_title("(b) pressure autocorrelation", fontsize=9)
     right.legend(fontsize=7)
-    _save(fig, stem)
+    save_figure(fig, stem)

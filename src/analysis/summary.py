@@ -3,39 +3,19 @@ what a run measured."""
 
 from __future__ import annotations
 
-import csv
-import os
-import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from .outputs import write_csv, write_text
+
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
                    "max_force_residual", "max_torque_residual", "n_contacts", "spectrum"]
 EXPONENT_COLUMNS = ["mu", "model", "protocol", "n_particles", "n_samples", "nu", "nu_low", "nu_high",
                     "nu_block", "nu_block_low", "nu_block_high", "eta", "eta_low", "eta_high",
                     "torque_alpha", "torque_alpha_low", "torque_alpha_high", "nu_plus_eta", "condition", "ensemble"]
-
-
-def _write_csv_atomically(rows: list[dict], columns: list[str], out: Path) -> None:
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=out.name + ".", suffix=".tmp", dir=out.parent)
-    with os.fdopen(fd, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=columns)
-        writer.writeheader()
-        writer.writerows(rows)
-    os.replace(tmp, out)
-
-
-def _write_lines_atomically(lines: list[str], out: Path) -> None:
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    os.replace(tmp, out)
 
 
 def _attrs(path: Path) -> tuple[dict, dict]:
@@ -53,7 +33,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
                      "spectrum": spectrum})
-    _write_csv_atomically(rows, PACKING_COLUMNS, out)
+    write_csv(rows, PACKING_COLUMNS, out)
 
 
 def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path = Path(".")) -> None:
@@ -64,7 +44,7 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
         row = {name: attrs.get(name) for name in EXPONENT_COLUMNS}
         row.update(condition=condition, ensemble=path)
         rows.append(row)
-    _write_csv_atomically(rows, EXPONENT_COLUMNS, out)
+    write_csv(rows, EXPONENT_COLUMNS, out)
 
 
 def _interval(attrs: dict, name: str) -> str:
@@ -132,7 +112,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     diag = np.max(np.abs(c[0, 0] - c[1, 1]) / np.hypot(e[0, 0], e[1, 1]))
     row("C̊₁₁ = C̊₁₂ = C̊₂₂ and C̊₃₃ = C̊₃₄ = C̊₄₄ (Eq. axial3)", frictional,
         f"largest |C̊₁₁ − C̊₂₂| over its standard error: {diag:.1f}")
-    _write_lines_atomically(lines, out)
+    write_text(lines, out)
 
 
 def provenance_markdown(config: dict, out: Path) -> None:
@@ -159,4 +139,4 @@ def provenance_markdown(config: dict, out: Path) -> None:
     except (OSError, subprocess.CalledProcessError):
         lines.append("- workflow commit: unknown (not a git checkout)")
     lines += ["", "## Configuration", "", "```yaml", yaml.safe_dump(dict(config), sort_keys=False).rstrip(), "```"]
-    _write_lines_atomically(lines, out)
+    write_text(lines, out)

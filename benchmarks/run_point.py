@@ -1,0 +1,83 @@
+"""One run of a benchmark sweep: a packing with given engine settings, its cost, and what
+the study would report from it.
+
+Makes the packing (in-process, so that the cost measured is the packing's alone), then
+its Hardy spectrum, and writes a JSON record:
+
+* ``status``: "ok", or "failed" with ``error`` (the engine's message: a refused timestep,
+  a blown-up run, a protocol that did not converge); a failed run is a result, not an error;
+* cost: ``wall_seconds``, ``cpu_seconds``, ``peak_rss_mb`` (of this process), ``md_steps``, ``cycles``;
+* final state: ``packing_fraction``, ``pressure``, ``coordination`` z = 2 N_c / N,
+  ``max_force_residual``, ``max_torque_residual``;
+* from the spectrum (kept beside the record as ``spectrum``): the balance residuals of
+  Eqs. (div) and (mech) (:mod:`analysis.balance`).
+
+    python benchmarks/run_point.py --engine-json '{...}' --n 128 --seed 1 --n-max 16 \\
+        --spectrum results/benchmarks/runs/.../seed1.spectrum.nc --out results/benchmarks/runs/.../seed1.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import tempfile
+import time
+from pathlib import Path
+
+from analysis.outputs import write_text
+from analysis.spectrum_file import make_spectrum_file
+from engine.packing_io import read_packing
+from engine.simulate import make_packing, parameters_from_args
+
+
+def cpu_seconds() -> float:
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
+
+
+def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spectrum: Path) -> dict:
+    record: dict = {"n_particles": n, "seed": seed, "engine": json.loads(engine_json)}
+    with tempfile.TemporaryDirectory() as folder:
+        packing = Path(folder) / "packing.nc"
+        wall, cpu = time.perf_counter(), cpu_seconds()
+        try:
+            params = parameters_from_args(None, [], engine_json)
+            make_packing(params, n, seed, packing, verbose=False)
+        except Exception as error:  # the engine's own message names the cause
+            record.update(status="failed", error=str(error).strip().splitlines()[0] if str(error).strip() else
+                          type(error).__name__)
+        record.update(wall_seconds=time.perf_counter() - wall, cpu_seconds=cpu_seconds() - cpu)
+        if packing.exists():
+            ds = read_packing(packing)
+            a = ds.attrs
+            record.update(status="ok", md_steps=int(a["md_steps"]), cycles=int(a["compression_cycles"]),
+                          packing_fraction=float(a["packing_fraction"]), pressure=float(a["pressure"]),
+                          coordination=2.0 * ds.sizes["contact"] / n,
+                          max_force_residual=float(a["max_force_residual"]),
+                          max_torque_residual=float(a["max_torque_residual"]))
+            spec = make_spectrum_file(packing, spectrum, n_max, tolerance)
+            record.update(spectrum=spectrum.name, divergence_residual=float(spec.attrs["divergence_residual"]),
+                          radial_12_residual=float(spec.attrs["radial_12_residual"]),
+                          radial_34_residual=float(spec.attrs["radial_34_residual"]))
+    record["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    return record
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--engine-json", required=True, help="engine overrides of config/engine.yaml (JSON)")
+    parser.add_argument("--n", type=int, required=True)
+    parser.add_argument("--seed", type=int, required=True)
+    parser.add_argument("--n-max", type=int, default=16)
+    parser.add_argument("--tolerance", type=float, default=1e-12, help="spectrum fast-path tolerance")
+    parser.add_argument("--spectrum", type=Path, required=True)
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args()
+    record = run(args.engine_json, args.n, args.seed, args.n_max, args.tolerance, args.spectrum)
+    write_text([json.dumps(record, indent=1, sort_keys=True)], args.out)
+    print(f"{args.out}: {record['status']} {record.get('error', '')} in {record['wall_seconds']:.1f} s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,180 @@
+"""Table and plot of one benchmark sweep: cost against the error of what the study reports.
+
+Input: the JSON records of :mod:`run_point` (one per point and seed) and their spectra.
+For each point (the first is the reference):
+
+* cost: mean wall and CPU seconds per packing, peak memory, MD steps;
+* final state: packing fraction phi, pressure P, coordination z (mean and standard error
+  over seeds), largest force/torque residual, largest balance residuals of Eqs. (div)
+  and (mech) over the spectra;
+* from the point's ensemble (:func:`analysis.ensemble.ensemble_dataset`): the low-k
+  C_ring_11 (mean over the lowest shells, standard error over samples), the spread of the
+  four off-diagonal radial entries C_ring_13, 14, 23, 24 (which coincide under balance,
+  paper Fig. 4) relative to C_ring_11 at the lowest shell, and nu, eta with intervals;
+* errors against the reference: differences of the means, each with its standard
+  error (the points are independent ensembles: sqrt(se^2 + se_ref^2)).
+
+Failed runs (a refused timestep, a blown-up run) are listed with the engine's message.
+Run by rules/benchmarks.smk (``snakemake`` object); the functions work on plain paths.
+"""
+
+
+import json
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from analysis.ensemble import ensemble_dataset
+from analysis.outputs import save_figure, write_csv
+
+COLUMNS = [
+    "point", "x", "runs", "ok", "wall_s", "cpu_s", "peak_rss_mb", "md_steps",
+    "phi", "phi_se", "pressure", "pressure_se", "z", "z_se", "max_force_residual", "max_torque_residual",
+    "divergence_residual", "radial_12_residual", "radial_34_residual",
+    "C11_low_k", "C11_low_k_se", "off_diagonal_spread", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high",
+    "d_phi", "d_phi_se", "d_z", "d_z_se", "d_pressure", "d_pressure_se", "rel_d_C11", "rel_d_C11_se",
+    "wall_ratio", "failures",
+]
+
+
+def mean_se(values: list[float]) -> tuple[float, float]:
+    a = np.asarray(values, dtype=float)
+    if a.size == 0:
+        return np.nan, np.nan
+    return float(a.mean()), float(a.std(ddof=1) / np.sqrt(a.size)) if a.size > 1 else np.nan
+
+
+def load_records(paths: list[Path]) -> list[dict]:
+    records = []
+    for path in paths:
+        record = json.loads(Path(path).read_text())
+        record["folder"] = Path(path).parent
+        records.append(record)
+    return records
+
+
+def ensemble_numbers(records: list[dict], low_k_shells: int, nu_window, eta_window, radii: int) -> dict:
+    """Low-k C_ring_11, off-diagonal spread, nu and eta from the spectra of ``records``."""
+    spectra = []
+    for r in records:
+        with xr.open_dataset(r["folder"] / r["spectrum"], engine="netcdf4") as ds:
+            spectra.append(ds.load())
+    if len(spectra) < 3:
+        return {}
+    length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
+    ens = ensemble_dataset(spectra, tuple(nu_window), tuple(eta_window),
+                           radii=np.geomspace(1.0, length / 4, radii), resamples=400)
+    c, e = ens["C_radial_shell"].values, ens["C_radial_shell_error"].values
+    low = slice(0, low_k_shells)
+    off = np.array([c[0, 2, 0], c[0, 3, 0], c[1, 2, 0], c[1, 3, 0]]).real
+    a = ens.attrs
+    return {"C11_low_k": float(np.mean(c[0, 0, low].real)),
+            "C11_low_k_se": float(np.sqrt(np.sum(e[0, 0, low].real ** 2)) / low_k_shells),
+            "off_diagonal_spread": float((off.max() - off.min()) / c[0, 0, 0].real),
+            "nu": a["nu"], "nu_low": a["nu_low"], "nu_high": a["nu_high"],
+            "eta": a["eta"], "eta_low": a["eta_low"], "eta_high": a["eta_high"]}
+
+
+def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
+    ok = [r for r in records if r["status"] == "ok"]
+    row: dict = {"point": name, "x": x, "runs": len(records), "ok": len(ok)}
+    failures = sorted({r.get("error", "") for r in records if r["status"] != "ok"})
+    row["failures"] = " | ".join(failures)
+    row["wall_s"] = float(np.mean([r["wall_seconds"] for r in records]))
+    row["cpu_s"] = float(np.mean([r["cpu_seconds"] for r in records]))
+    row["peak_rss_mb"] = float(np.max([r["peak_rss_mb"] for r in records]))
+    if not ok:
+        return row
+    row["md_steps"] = float(np.mean([r["md_steps"] for r in ok]))
+    for key, column in (("packing_fraction", "phi"), ("pressure", "pressure"), ("coordination", "z")):
+        row[column], row[f"{column}_se"] = mean_se([r[key] for r in ok])
+    for key in ("max_force_residual", "max_torque_residual", "divergence_residual", "radial_12_residual",
+                "radial_34_residual"):
+        row[key] = float(np.max([r[key] for r in ok]))
+    row.update(ensemble_numbers(ok, settings["low_k_shells"], settings["nu_window"], settings["eta_window"],
+                                settings["radii"]))
+    return row
+
+
+def add_errors(rows: list[dict]) -> None:
+    """Differences against the first row (the reference), with standard errors."""
+    ref = rows[0]
+    for row in rows:
+        for column in ("phi", "z", "pressure"):
+            if column in row and column in ref:
+                row[f"d_{column}"] = row[column] - ref[column]
+                row[f"d_{column}_se"] = float(np.hypot(row[f"{column}_se"], ref[f"{column}_se"]))
+        if "C11_low_k" in row and "C11_low_k" in ref:
+            row["rel_d_C11"] = row["C11_low_k"] / ref["C11_low_k"] - 1
+            row["rel_d_C11_se"] = float(np.hypot(row["C11_low_k_se"] / ref["C11_low_k"],
+                                                 row["C11_low_k"] * ref["C11_low_k_se"] / ref["C11_low_k"] ** 2))
+        row["wall_ratio"] = row["wall_s"] / ref["wall_s"]
+
+
+def sweep_rows(records: list[dict], points: list[str], xs: list, settings: dict) -> list[dict]:
+    by_point = {p: [r for r in records if r["folder"].name == p] for p in points}
+    rows = [point_row(p, x, by_point[p], settings) for p, x in zip(points, xs, strict=True)]
+    add_errors(rows)
+    return rows
+
+
+def plot(rows: list[dict], sweep: str, stem: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
+    good = [r for r in rows[1:] if r.get("ok")]
+    for key, label, marker in (("d_phi", r"$|\Delta\phi|$", "o"), ("d_z", r"$|\Delta z|$", "s"),
+                               ("rel_d_C11", r"$|\Delta \mathring{C}_{11}|/\mathring{C}_{11}$ (low k)", "^")):
+        pts = [r for r in good if np.isfinite(r.get(key, np.nan))]
+        se_key = f"{key}_se"
+        left.errorbar([r["wall_s"] for r in pts], [abs(r[key]) for r in pts], yerr=[r[se_key] for r in pts],
+                      fmt=marker, ms=5, capsize=2, mfc="none", label=label)
+    for r in good:
+        left.annotate(r["point"], (r["wall_s"], abs(r.get("d_phi", np.nan))), fontsize=6, xytext=(3, 3),
+                      textcoords="offset points")
+    left.set_xscale("log")
+    left.set_yscale("symlog", linthresh=1e-3)
+    left.set_xlabel("wall time per packing [s] (one core)")
+    left.set_ylabel(f"deviation from {rows[0]['point']} (reference)")
+    left.legend(fontsize=7)
+    left.set_title(f"{sweep}: error against cost; bars: standard errors", fontsize=8)
+
+    ok_rows = [r for r in rows if r.get("ok")]
+    if sweep == "tolerance":
+        for key, marker in (("max_force_residual", "o"), ("radial_12_residual", "s"), ("radial_34_residual", "^"),
+                            ("off_diagonal_spread", "x")):
+            right.loglog([r["x"] for r in ok_rows], [max(abs(r.get(key, np.nan)), 1e-17) for r in ok_rows],
+                         marker + "-", mfc="none", label=key.replace("_", " "))
+        right.set_xlabel("final_force_tolerance")
+        right.set_ylabel("residual / balance violation")
+    else:
+        xs = np.arange(len(ok_rows))
+        nu = np.array([r.get("nu", np.nan) for r in ok_rows])
+        lo = np.array([r.get("nu_low", np.nan) for r in ok_rows])
+        hi = np.array([r.get("nu_high", np.nan) for r in ok_rows])
+        right.errorbar(xs, nu, yerr=[nu - lo, hi - nu], fmt="o", capsize=3, label=r"$\nu$ (95% interval)")
+        right.set_xticks(xs, [r["point"] for r in ok_rows], rotation=30, fontsize=6, ha="right")
+        right.set_ylabel(r"$\nu$")
+        failed = [r["point"] for r in rows if not r.get("ok")]
+        if failed:
+            right.set_title("no packing: " + ", ".join(failed), fontsize=7)
+    right.legend(fontsize=7)
+    save_figure(fig, stem)
+
+
+def main(snakemake) -> None:
+    records = load_records(snakemake.input.records)
+    p = snakemake.params
+    settings = {"low_k_shells": p.low_k_shells, "nu_window": p.nu_window, "eta_window": p.eta_window,
+                "radii": p.radii}
+    rows = sweep_rows(records, list(p.points), list(p.x), settings)
+    write_csv(rows, COLUMNS, Path(snakemake.output.table))
+    plot(rows, snakemake.wildcards.sweep, Path(snakemake.output.table).with_suffix(""))
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821

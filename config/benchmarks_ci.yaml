@@ -1,0 +1,20 @@
+# Tiny benchmark target for the test suite (with --configfile config/ci.yaml):
+# every benchmark rule, table and plot in a few minutes; the numbers mean nothing.
+#   ./study.sh benchmarks --configfile config/ci.yaml --config benchmarks_config=config/benchmarks_ci.yaml
+size: 32
+seeds: 3
+condition: {mu: 1.0, model: A, protocol: standard}
+low_k_shells: 1
+timestep:
+  values: [5.0e-5, 1.0e-4]
+  unchecked_values: [2.0e-3, 5.0e-2]   # the second blows up
+  unchecked_seeds: 1
+schedule:
+  default: {engine: {}}
+  rate_5e-5_adaptive: {engine: {compression_rate: 5.0e-5, compression_steps: 200, check_interval: 200}}
+tolerance:
+  values: [1.0e-6, 1.0e-8]
+fast_path: {n: 400, n_max: 8}
+throughput: {n: 400, steps: 200, repeats: 1, ranks: 2}
+samples: {counts: [2], subsets: 2, resamples: 50}
+large_n: {sizes: [1000, 4000], steps: 20}

@@ -1,0 +1,214 @@
+# Accuracy against cost, speed against the peers, numerical stress tests:
+# `./study.sh benchmarks` (settings: config/benchmarks.yaml).  Everything lands in
+# results/benchmarks/; results/benchmarks/summary.md gathers the tables.
+
+import yaml
+
+with open(os.path.join(workflow.basedir, config["benchmarks_config"])) as handle:
+    BENCH = yaml.safe_load(handle)
+BENCH_DIR = "results/benchmarks"
+# step-counted engine settings: rescaled with the timestep so that physical times stay fixed
+STEP_COUNTS = ("compression_steps", "check_interval", "max_relaxation_steps", "max_final_relaxation_steps",
+               "relaxation_steps")
+
+
+def bench_base_engine():
+    """The study's engine settings for the benchmark condition (engine.yaml fills the rest)."""
+    from engine.params import engine_parameters
+
+    settings = dict(config.get("engine", {}))
+    settings.update(BENCH["condition"])
+    return engine_parameters(settings).as_dict()
+
+
+def timestep_point(dt, checked=True):
+    base = bench_base_engine()
+    scale = base["timestep"] / dt
+    point = {key: max(1, int(round(base[key] * scale))) for key in STEP_COUNTS}
+    point.update(timestep=dt, compression_rate=base["compression_rate"] / scale)
+    if not checked:
+        point["steps_per_collision"] = 1e-6
+    return point
+
+
+def sweep_points():
+    """{sweep: {point: (engine overrides, seeds)}}; the first point of a sweep is its reference."""
+    seeds, t = BENCH["seeds"], BENCH["timestep"]
+    sweeps = {
+        "timestep": {f"dt{dt:.1e}": (timestep_point(dt), seeds) for dt in sorted(t["values"])},
+        "timestep_unchecked": {f"dt{dt:.1e}": (timestep_point(dt, checked=False), t["unchecked_seeds"])
+                               for dt in sorted(t["unchecked_values"])},
+        "schedule": {name: (p.get("engine", {}), p.get("seeds", seeds)) for name, p in BENCH["schedule"].items()},
+        "tolerance": {f"tol{tol:.0e}": ({"final_force_tolerance": tol}, seeds)
+                      for tol in sorted(BENCH["tolerance"]["values"])},
+    }
+    return sweeps
+
+
+SWEEPS = sweep_points()
+SWEEP_X = {  # what each sweep's points stand for on a plot
+    "timestep": sorted(BENCH["timestep"]["values"]),
+    "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
+    "schedule": list(range(len(BENCH["schedule"]))),
+    "tolerance": sorted(BENCH["tolerance"]["values"]),
+}
+
+
+def point_engine(wildcards):
+    settings = bench_base_engine()
+    settings.update(SWEEPS[wildcards.sweep][wildcards.point][0])
+    return json.dumps(settings, sort_keys=True)
+
+
+def sweep_records(sweep):
+    return [f"{BENCH_DIR}/runs/{sweep}/{point}/seed{seed}.json"
+            for point, (_, seeds) in SWEEPS[sweep].items() for seed in range(1, seeds + 1)]
+
+
+rule bench_run:
+    output:
+        f"{BENCH_DIR}/runs/{{sweep}}/{{point}}/seed{{seed}}.json",
+    wildcard_constraints:
+        sweep="|".join(SWEEPS),
+        point=r"[A-Za-z0-9_.+-]+",
+    params:
+        engine=point_engine,
+        n=BENCH["size"],
+        n_max=ANALYSIS.get("n_max", 32),
+        tolerance=ANALYSIS.get("tolerance", 1e-12),
+    log:
+        f"{BENCH_DIR}/logs/runs/{{sweep}}/{{point}}/seed{{seed}}.log",
+    conda:
+        STUDY_ENV
+    shell:
+        "python benchmarks/run_point.py --engine-json '{params.engine}' --n {params.n} --seed {wildcards.seed} "
+        "--n-max {params.n_max} --tolerance {params.tolerance} "
+        "--spectrum {BENCH_DIR}/runs/{wildcards.sweep}/{wildcards.point}/seed{wildcards.seed}.spectrum.nc "
+        "--out {output} > {log} 2>&1"
+
+
+rule bench_sweep:
+    input:
+        records=lambda w: sweep_records(w.sweep),
+        code="benchmarks/sweep_table.py",
+    output:
+        table=f"{BENCH_DIR}/{{sweep}}.csv",
+        figure=multiext(f"{BENCH_DIR}/{{sweep}}", ".pdf", ".png"),
+    wildcard_constraints:
+        sweep="|".join(SWEEPS),
+    params:
+        points=lambda w: list(SWEEPS[w.sweep]),
+        x=lambda w: SWEEP_X[w.sweep],
+        low_k_shells=BENCH["low_k_shells"],
+        nu_window=ANALYSIS.get("nu_window", [0.1, 1.5]),
+        eta_window=ANALYSIS.get("eta_window", [2.0, 8.0]),
+        radii=ANALYSIS.get("radii", 16),
+    conda:
+        STUDY_ENV
+    script:
+        "../benchmarks/sweep_table.py"
+
+
+rule bench_fast_path:
+    output:
+        table=f"{BENCH_DIR}/spectrum_fast_path.csv",
+        figure=multiext(f"{BENCH_DIR}/spectrum_fast_path", ".pdf", ".png"),
+    params:
+        n=BENCH["fast_path"]["n"],
+        n_max=BENCH["fast_path"]["n_max"],
+    log:
+        f"{BENCH_DIR}/logs/spectrum_fast_path.log",
+    conda:
+        STUDY_ENV
+    shell:
+        "python benchmarks/spectrum_fast_path.py --n {params.n} --n-max {params.n_max} --out {BENCH_DIR} > {log} 2>&1"
+
+
+rule bench_throughput:
+    output:
+        serial=f"{BENCH_DIR}/throughput_1rank.csv",
+        parallel=f"{BENCH_DIR}/throughput_{BENCH['throughput']['ranks']}ranks.csv",
+    params:
+        t=BENCH["throughput"],
+    threads: workflow.cores
+    log:
+        f"{BENCH_DIR}/logs/throughput.log",
+    conda:
+        STUDY_ENV
+    shell:
+        "(python benchmarks/engine_throughput.py --n {params.t[n]} --steps {params.t[steps]} "
+        "--repeats {params.t[repeats]} --out {output.serial} && "
+        "mpiexec -n {params.t[ranks]} python benchmarks/engine_throughput.py --n {params.t[n]} "
+        "--steps {params.t[steps]} --repeats {params.t[repeats]} --out {output.parallel}) > {log} 2>&1"
+
+
+rule bench_large_n:
+    output:
+        f"{BENCH_DIR}/large_n.csv",
+    params:
+        sizes=BENCH["large_n"]["sizes"],
+        steps=BENCH["large_n"]["steps"],
+    threads: workflow.cores  # alone on the machine: its memory is what is measured
+    log:
+        f"{BENCH_DIR}/logs/large_n.log",
+    conda:
+        STUDY_ENV
+    shell:
+        "python benchmarks/large_n.py --sizes {params.sizes} --steps {params.steps} --out {output} > {log} 2>&1"
+
+
+rule bench_samples:
+    input:
+        spectra=lambda w: [spectrum_path(role("frictional"), int(w.size), s) for s in SEEDS],
+        code="benchmarks/samples_width.py",
+    output:
+        f"{BENCH_DIR}/samples_N{{size}}.csv",
+    params:
+        counts=BENCH["samples"]["counts"],
+        subsets=BENCH["samples"]["subsets"],
+        resamples=BENCH["samples"]["resamples"],
+        nu_window=ANALYSIS.get("nu_window", [0.1, 1.5]),
+        eta_window=ANALYSIS.get("eta_window", [2.0, 8.0]),
+        radii=ANALYSIS.get("radii", 16),
+    conda:
+        STUDY_ENV
+    script:
+        "../benchmarks/samples_width.py"
+
+
+rule bench_study_rules:
+    input:
+        rules.all.input,  # the whole default study, with its Snakemake benchmark files
+        code="benchmarks/study_rules.py",
+    output:
+        table=f"{BENCH_DIR}/study_rules.csv",
+        figure=multiext(f"{BENCH_DIR}/study_rules", ".pdf", ".png"),
+    params:
+        rules_dir=f"{BENCH_DIR}/rules",
+        # this study's jobs only (the folder may hold files of earlier configurations)
+        files=[f"{BENCH_DIR}/rules/packing/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
+        + [f"{BENCH_DIR}/rules/spectrum/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
+        + [f"{BENCH_DIR}/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES],
+    conda:
+        STUDY_ENV
+    script:
+        "../benchmarks/study_rules.py"
+
+
+rule benchmarks:
+    input:
+        sweeps=expand(f"{BENCH_DIR}/{{sweep}}.csv", sweep=SWEEPS),
+        fast_path=rules.bench_fast_path.output.table,
+        throughput=rules.bench_throughput.output,
+        large_n=rules.bench_large_n.output,
+        samples=expand(f"{BENCH_DIR}/samples_N{{size}}.csv", size=SIZES),
+        study=rules.bench_study_rules.output.table,
+        code="benchmarks/summary.py",
+    output:
+        f"{BENCH_DIR}/summary.md",
+    params:
+        bench=BENCH,
+    conda:
+        STUDY_ENV
+    script:
+        "../benchmarks/summary.py"

@@ -1,0 +1,48 @@
+"""Atomic writes of the study's tables, text and figures: each goes to a temporary name
+in its folder and is renamed when complete, so that an interrupted job leaves no
+half-written file.  (netCDF files: :func:`engine.packing_io.write_atomically`.)"""
+
+from __future__ import annotations
+
+import csv
+import os
+import tempfile
+from pathlib import Path
+
+
+def _temporary_beside(out: Path, suffix: str = ".tmp") -> Path:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
+    os.close(fd)
+    return Path(tmp)
+
+
+def write_csv(rows: list[dict], columns: list[str], out: Path) -> None:
+    """A CSV table with a header row; missing entries are left empty."""
+    out = Path(out)
+    tmp = _temporary_beside(out)
+    with open(tmp, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=columns, restval="")
+        writer.writeheader()
+        writer.writerows(rows)
+    os.replace(tmp, out)
+
+
+def write_text(lines: list[str], out: Path) -> None:
+    """A text file (markdown, JSON) from its lines."""
+    out = Path(out)
+    tmp = _temporary_beside(out)
+    tmp.write_text("\n".join(lines) + "\n")
+    os.replace(tmp, out)
+
+
+def save_figure(fig, stem: Path, formats: tuple[str, ...] = ("pdf", "png"), dpi: int = 200) -> None:
+    """``stem``.pdf and ``stem``.png from a matplotlib figure, which is then closed."""
+    import matplotlib.pyplot as plt
+
+    stem = Path(stem)
+    for ext in formats:
+        tmp = _temporary_beside(stem, suffix=f".{ext}")
+        fig.savefig(tmp, dpi=dpi, format=ext)
+        os.replace(tmp, stem.with_suffix(f".{ext}"))
+    plt.close(fig)
