@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -59,6 +60,19 @@ def test_a_run_that_blows_up_is_stopped(tmp_path, capsys):
     status, err, out = run_cli(tmp_path, capsys, "timestep=0.05", "steps_per_collision=1e-6")
     assert status == 1
     assert any(cause in err for cause in ("runaway overlap", "non-finite contact force", "Lost atoms"))
+    assert "the run blew up at dt = 0.05" in err and "the timestep check was off" in err
+    assert_no_output(tmp_path)
+
+
+def test_a_blown_up_run_names_a_safe_timestep(tmp_path, capsys):
+    # checked every 10 steps, the run passes checks with contacts before it blows up; the
+    # safe timestep quoted is the collision time then over 20 steps (engine.yaml's default)
+    status, err, out = run_cli(tmp_path, capsys, "timestep=0.004", "steps_per_collision=1e-6", "check_every=10")
+    assert status == 1
+    match = re.search(r"collision time was ([0-9.e+-]+), so a safe timestep is dt <= ([0-9.e+-]+) \(20 steps", err)
+    assert match, err
+    collision_time, safe = float(match.group(1)), float(match.group(2))
+    assert safe == pytest.approx(collision_time / 20, rel=1e-2) and safe < 0.004
     assert_no_output(tmp_path)
 
 

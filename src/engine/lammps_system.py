@@ -16,6 +16,10 @@ from .contact_law import LawParameters
 
 HISTORY_FIX = "HM2D_HISTORY"  # the fix ID the plugin looks for (pair_hertz_mindlin_2d.cpp)
 MAXCONTACT = 16  # PairHertzMindlin2D::MAXCONTACT
+# internal variable where the plugin stores the Hertz collision time at each stability check passed
+COLLISION_TIME_VARIABLE = "hm2d_collision_time"
+# what LAMMPS or the plugin says when the dynamics blew up (too large a timestep)
+BLOW_UP_CAUSES = ("Lost atoms", "runaway overlap", "non-finite contact force")
 
 
 @dataclass(frozen=True)
@@ -122,6 +126,37 @@ def define_dynamics(lmp, law: LawParameters, checks: StabilityChecks, timestep: 
     lmp.command(f"timestep {float(timestep)!r}")
     lmp.command("compute contacts all pair hertz/mindlin/2d")
     lmp.command("compute virial_pressure all pressure NULL virial")
+    lmp.command(f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
+
+
+class BlowUpError(RuntimeError):
+    """The dynamics blew up; the message names the cause and a safe timestep."""
+
+
+def explain_blow_up(error: Exception, lmp, timestep: float, steps_per_collision: float,
+                    default_steps_per_collision: float) -> Exception:
+    """``error`` itself, or, if it says the dynamics blew up, a :class:`BlowUpError` that adds
+    the safe timestep implied by the last stability check passed: the Hertz collision
+    time then, divided by ``steps_per_collision`` (by the default of config/engine.yaml
+    when the check was switched off, below 1 step per collision)."""
+    message = (str(error).strip().splitlines() or [type(error).__name__])[0]
+    if not any(cause in message for cause in BLOW_UP_CAUSES):
+        return error
+    try:
+        collision_time = float(lmp.extract_variable(COLLISION_TIME_VARIABLE))
+    except Exception:  # the instance may be unusable after the error
+        collision_time = 0.0
+    steps = steps_per_collision if steps_per_collision >= 1.0 else default_steps_per_collision
+    if collision_time > 0.0:
+        advice = (f"at the last stability check passed the Hertz collision time was {collision_time:.4g}, "
+                  f"so a safe timestep is dt <= {collision_time / steps:.3g} ({steps:g} steps per collision) "
+                  "at the overlaps of that check (denser states need less)")
+    else:
+        advice = "no stability check with contacts had passed yet: reduce the timestep"
+    if steps_per_collision < 1.0:
+        advice += (f"; the timestep check was off (steps_per_collision = {steps_per_collision:g}): with it on, "
+                   "the run stops with the safe value as soon as the timestep is too large")
+    return BlowUpError(f"{message}: the run blew up at dt = {timestep:g}; {advice}")
 
 
 def restore_system(lmp, restart_file, law: LawParameters, checks: StabilityChecks, timestep: float) -> None:

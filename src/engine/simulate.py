@@ -54,6 +54,7 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
 
     ``start`` (a :class:`~engine.lammps_system.DiskState`) replaces the seeded random
     start; it is validated first."""
+    from .lammps_system import explain_blow_up
     from .packing_io import packing_dataset, write_atomically
     from .protocol import JammingProtocol
     from .runtime import start_lammps
@@ -61,7 +62,12 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
     lmp = start_lammps()
     try:
         rank = int(lmp.extract_setting("world_rank"))
-        result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose, start=start).run()
+        try:
+            result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose,
+                                     start=start).run()
+        except Exception as error:
+            raise explain_blow_up(error, lmp, params.timestep, params.steps_per_collision,
+                                  engine_parameters().steps_per_collision) from None
         if rank == 0:
             write_atomically(packing_dataset(result, params, seed), out)
             if checkpoint_dir is not None:

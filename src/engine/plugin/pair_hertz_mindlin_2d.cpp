@@ -7,11 +7,13 @@
 #include "error.h"
 #include "fix.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
+#include "variable.h"
 
 #include <mpi.h>
 
@@ -429,5 +431,10 @@ void PairHertzMindlin2D::stability_check()
                         "collision time at the current overlaps is {:.4g}, so with {} steps per "
                         "collision dt must be <= {:.4g}", update->ntimestep, dt, tcoll,
                  steps_per_collision_, dt_safe);
+    // A driver that wants the safe timestep after a blow-up (whose own message cannot
+    // know it) defines "variable hm2d_collision_time internal 0": every check passed
+    // stores the collision time there.
+    const int ivar = input->variable->find("hm2d_collision_time");
+    if (ivar >= 0 && input->variable->internalstyle(ivar)) input->variable->internal_set(ivar, tcoll);
   }
 }
