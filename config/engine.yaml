@@ -23,8 +23,11 @@ coulomb_cap: elastic        # the cap is mu times the elastic normal force k_n D
                             # the velocity, so a slipping contact cannot be pushed past it by damping.
 
 # --- integration ---
-timestep: 2.0e-4            # [time] MD timestep; the plugin stops the run if it exceeds the Hertz
-                            # collision time at the current overlaps / steps_per_collision
+timestep: 1.0e-4            # [time] MD timestep; the plugin stops the run if it exceeds the Hertz
+                            # collision time at the current overlaps / steps_per_collision.
+                            # Benchmark (N = 128, P = 10): 2e-4 is refused at the final overlaps
+                            # in 3 of 8 packings (safe there: 1.9e-4); 1e-4 passes in all and
+                            # agrees with 2.5e-5 within the sample scatter (README, Benchmarks)
 steps_per_collision: 20     # minimum MD steps per Hertz collision (half period of the stiffest
                             # contact mode, normal or tangential+rotational); 20 keeps the
                             # velocity-Verlet energy error of a collision below ~1%
@@ -53,8 +56,10 @@ check_interval: 2000        # [steps] adaptive relaxation: steps between converg
 max_relaxation_steps: 2000000  # [steps] adaptive: cap on one relaxation stage
 rest_speed: 1.0e-6          # [length/time] "at rest": every grain slower than this (dilute gas)
 relaxed_force_tolerance: 1.0e-4  # max |F_i| / mean contact force that ends an intermediate relaxation
-final_force_tolerance: 1.0e-9    # the same for the final state (issue: <= 1e-6, aim 1e-9); also
-                                 # bounds max |tau_i| / mean |tau_ij|
+final_force_tolerance: 1.0e-8    # the same for the final state; also bounds max |tau_i| / mean
+                                 # |tau_ij|.  Benchmark (N = 128): the balance identities then hold
+                                 # to ~2e-9, nothing reported changes between 1e-3 and 1e-8, and
+                                 # 1e-9 costs 4x (README, Benchmarks)
 max_final_relaxation_steps: 5000000  # [steps] cap on the final relaxation before giving up
 jamming_pressure: 1.0e-3    # [force/length] a relaxed state above this pressure is jammed
                             # (friction-switch protocol: where mu is switched back on)

@@ -11,7 +11,7 @@ engine:
   compression_steps: 100000
   relaxation_steps: 500000
   relaxation: fixed
-  final_force_tolerance: 1.0e-9
+  final_force_tolerance: 1.0e-8   # balance to ~2e-9; 1e-9 costs 4x at N = 128 (README, Benchmarks)
   max_cycles: 2000
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
