@@ -12,7 +12,11 @@ For each point (the first is the reference):
   four off-diagonal radial entries C_ring_13, 14, 23, 24 (which coincide under balance,
   paper Fig. 4) relative to C_ring_11 at the lowest shell, and nu, eta with intervals;
 * errors against the reference: differences of the means, each with its standard
-  error (the points are independent ensembles: sqrt(se^2 + se_ref^2)).
+  error.  Where a point and the reference have packings of the same seeds (the same
+  start), phi, P and z are compared seed by seed (``pairing`` = "paired": mean and
+  standard error of the differences, which removes the sample-to-sample scatter they
+  share); otherwise, and always for C_ring_11, as independent ensembles
+  (sqrt(se^2 + se_ref^2), conservative).
 
 Failed runs (a refused timestep, a blown-up run) are listed with the engine's message.
 Run by rules/benchmarks.smk (``snakemake`` object); the functions work on plain paths.
@@ -34,8 +38,9 @@ COLUMNS = [
     "divergence_residual", "radial_12_residual", "radial_34_residual",
     "C11_low_k", "C11_low_k_se", "off_diagonal_spread", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high",
     "d_phi", "d_phi_se", "d_z", "d_z_se", "d_pressure", "d_pressure_se", "rel_d_C11", "rel_d_C11_se",
-    "wall_ratio", "failures",
+    "pairing", "wall_ratio", "failures",
 ]
+STATE = (("packing_fraction", "phi"), ("pressure", "pressure"), ("coordination", "z"))
 
 
 def mean_se(values: list[float]) -> tuple[float, float]:
@@ -87,7 +92,8 @@ def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     if not ok:
         return row
     row["md_steps"] = float(np.mean([r["md_steps"] for r in ok]))
-    for key, column in (("packing_fraction", "phi"), ("pressure", "pressure"), ("coordination", "z")):
+    row["by_seed"] = {r["seed"]: r for r in ok}
+    for key, column in STATE:
         row[column], row[f"{column}_se"] = mean_se([r[key] for r in ok])
     for key in ("max_force_residual", "max_torque_residual", "divergence_residual", "radial_12_residual",
                 "radial_34_residual"):
@@ -101,22 +107,99 @@ def add_errors(rows: list[dict]) -> None:
     """Differences against the first row (the reference), with standard errors."""
     ref = rows[0]
     for row in rows:
-        for column in ("phi", "z", "pressure"):
-            if column in row and column in ref:
+        if "phi" not in row or "phi" not in ref:
+            continue
+        paired = set(row["by_seed"]) == set(ref["by_seed"]) and len(ref["by_seed"]) > 1
+        row["pairing"] = "paired" if paired else "independent"
+        for key, column in STATE:
+            if paired:
+                row[f"d_{column}"], row[f"d_{column}_se"] = mean_se(
+                    [row["by_seed"][s][key] - ref["by_seed"][s][key] for s in ref["by_seed"]])
+            else:
                 row[f"d_{column}"] = row[column] - ref[column]
                 row[f"d_{column}_se"] = float(np.hypot(row[f"{column}_se"], ref[f"{column}_se"]))
         if "C11_low_k" in row and "C11_low_k" in ref:
             row["rel_d_C11"] = row["C11_low_k"] / ref["C11_low_k"] - 1
             row["rel_d_C11_se"] = float(np.hypot(row["C11_low_k_se"] / ref["C11_low_k"],
                                                  row["C11_low_k"] * ref["C11_low_k_se"] / ref["C11_low_k"] ** 2))
+    for row in rows:
         row["wall_ratio"] = row["wall_s"] / ref["wall_s"]
 
 
-def sweep_rows(records: list[dict], points: list[str], xs: list, settings: dict) -> list[dict]:
+def sweep_rows(records: list[dict], points: list[str], xs: list, settings: dict, compare: bool = True) -> list[dict]:
+    """One row per point; with ``compare``, its errors against the first (the reference)."""
     by_point = {p: [r for r in records if r["folder"].name == p] for p in points}
     rows = [point_row(p, x, by_point[p], settings) for p, x in zip(points, xs, strict=True)]
-    add_errors(rows)
+    if compare:
+        add_errors(rows)
+    for row in rows:
+        row.pop("by_seed", None)  # the records themselves stay in runs/
     return rows
+
+
+DEVIATIONS = (("d_phi", r"$\Delta\phi$"), ("d_z", r"$\Delta z$"),
+              ("rel_d_C11", r"$\Delta\mathring{C}_{11}/\mathring{C}_{11}$ (low $k$)"))
+
+
+def plot_deviations(axes, rows: list[dict]) -> None:
+    """Signed deviations from the reference against the cost, one panel per quantity."""
+    good = [r for r in rows if r.get("ok") and np.isfinite(r.get("d_phi", np.nan))]
+    walls = [r["wall_s"] for r in good]
+    for ax, (key, label) in zip(axes, DEVIATIONS, strict=True):
+        pts = [r for r in good if np.isfinite(r.get(key, np.nan))]
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        ax.errorbar([r["wall_s"] for r in pts], [r[key] for r in pts], yerr=[r[f"{key}_se"] for r in pts],
+                    fmt="o", ms=4, capsize=2, mfc="none")
+        ax.set_ylabel(label, fontsize=8)
+        ax.tick_params(labelsize=7)
+    for r in good:
+        axes[0].annotate(r["point"], (r["wall_s"], r["d_phi"]), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    if walls and max(walls) / min(walls) > 3:
+        axes[-1].set_xscale("log")
+    axes[-1].set_xlabel("wall time per packing [s] (one core)", fontsize=8)
+    axes[0].set_title(f"deviation from {rows[0]['point']} (reference); bars: standard errors", fontsize=8)
+
+
+def plot_right(ax, rows: list[dict], sweep: str) -> None:
+    """Balance violations against the tolerance, or nu with its interval for each point."""
+    ok_rows = [r for r in rows if r.get("ok")]
+    if sweep == "tolerance":
+        for key, marker in (("max_force_residual", "o"), ("radial_12_residual", "s"), ("radial_34_residual", "^"),
+                            ("off_diagonal_spread", "x")):
+            ax.loglog([r["x"] for r in ok_rows], [max(abs(r.get(key, np.nan)), 1e-17) for r in ok_rows],
+                      marker + "-", mfc="none", label=key.replace("_", " "))
+        ax.set_xlabel("final_force_tolerance")
+        ax.set_ylabel("residual / balance violation")
+        ax.legend(fontsize=7)
+        return
+    xs = np.arange(len(ok_rows))
+    nu = np.array([r.get("nu", np.nan) for r in ok_rows])
+    lo = np.array([r.get("nu_low", np.nan) for r in ok_rows])
+    hi = np.array([r.get("nu_high", np.nan) for r in ok_rows])
+    ax.errorbar(xs, nu, yerr=[nu - lo, hi - nu], fmt="o", capsize=3)
+    ax.set_xticks(xs, [r["point"] for r in ok_rows], rotation=30, fontsize=6, ha="right")
+    ax.set_ylabel(r"$\nu$ (95% interval)")
+    failed = [r["point"] for r in rows if not r.get("ok")]
+    ax.set_title("no packing: " + ", ".join(failed) if failed else "", fontsize=7)
+
+
+def plot_states(rows: list[dict], sweep: str, stem: Path) -> None:
+    """Points that are other physics: their final phi and z, and which gave no packing."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3.4), constrained_layout=True)
+    xs = np.arange(len(rows))
+    for ax, (key, label) in zip(axes, (("phi", r"$\phi$"), ("z", "$z$")), strict=True):
+        ok = [i for i, r in enumerate(rows) if r.get("ok")]
+        ax.errorbar(xs[ok], [rows[i][key] for i in ok], yerr=[rows[i][f"{key}_se"] for i in ok], fmt="o", capsize=3)
+        ax.set_xticks(xs, [r["point"] + ("" if r.get("ok") else "\n(no packing)") for r in rows], rotation=30,
+                      fontsize=7, ha="right")
+        ax.set_ylabel(label)
+    axes[0].set_title(f"{sweep}: final state; bars: standard errors over seeds", fontsize=8)
+    save_figure(fig, stem)
 
 
 def plot(rows: list[dict], sweep: str, stem: Path) -> None:
@@ -125,44 +208,10 @@ def plot(rows: list[dict], sweep: str, stem: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
-    good = [r for r in rows[1:] if r.get("ok")]
-    for key, label, marker in (("d_phi", r"$|\Delta\phi|$", "o"), ("d_z", r"$|\Delta z|$", "s"),
-                               ("rel_d_C11", r"$|\Delta \mathring{C}_{11}|/\mathring{C}_{11}$ (low k)", "^")):
-        pts = [r for r in good if np.isfinite(r.get(key, np.nan))]
-        se_key = f"{key}_se"
-        left.errorbar([r["wall_s"] for r in pts], [abs(r[key]) for r in pts], yerr=[r[se_key] for r in pts],
-                      fmt=marker, ms=5, capsize=2, mfc="none", label=label)
-    for r in good:
-        left.annotate(r["point"], (r["wall_s"], abs(r.get("d_phi", np.nan))), fontsize=6, xytext=(3, 3),
-                      textcoords="offset points")
-    left.set_xscale("log")
-    left.set_yscale("symlog", linthresh=1e-3)
-    left.set_xlabel("wall time per packing [s] (one core)")
-    left.set_ylabel(f"deviation from {rows[0]['point']} (reference)")
-    left.legend(fontsize=7)
-    left.set_title(f"{sweep}: error against cost; bars: standard errors", fontsize=8)
-
-    ok_rows = [r for r in rows if r.get("ok")]
-    if sweep == "tolerance":
-        for key, marker in (("max_force_residual", "o"), ("radial_12_residual", "s"), ("radial_34_residual", "^"),
-                            ("off_diagonal_spread", "x")):
-            right.loglog([r["x"] for r in ok_rows], [max(abs(r.get(key, np.nan)), 1e-17) for r in ok_rows],
-                         marker + "-", mfc="none", label=key.replace("_", " "))
-        right.set_xlabel("final_force_tolerance")
-        right.set_ylabel("residual / balance violation")
-    else:
-        xs = np.arange(len(ok_rows))
-        nu = np.array([r.get("nu", np.nan) for r in ok_rows])
-        lo = np.array([r.get("nu_low", np.nan) for r in ok_rows])
-        hi = np.array([r.get("nu_high", np.nan) for r in ok_rows])
-        right.errorbar(xs, nu, yerr=[nu - lo, hi - nu], fmt="o", capsize=3, label=r"$\nu$ (95% interval)")
-        right.set_xticks(xs, [r["point"] for r in ok_rows], rotation=30, fontsize=6, ha="right")
-        right.set_ylabel(r"$\nu$")
-        failed = [r["point"] for r in rows if not r.get("ok")]
-        if failed:
-            right.set_title("no packing: " + ", ".join(failed), fontsize=7)
-    right.legend(fontsize=7)
+    fig = plt.figure(figsize=(9, 4.8), constrained_layout=True)
+    left, right = fig.subfigures(1, 2, width_ratios=[1.1, 1])
+    plot_deviations(left.subplots(len(DEVIATIONS), 1, sharex=True), rows)
+    plot_right(right.subplots(), rows, sweep)
     save_figure(fig, stem)
 
 
@@ -171,9 +220,12 @@ def main(snakemake) -> None:
     p = snakemake.params
     settings = {"low_k_shells": p.low_k_shells, "nu_window": p.nu_window, "eta_window": p.eta_window,
                 "radii": p.radii}
-    rows = sweep_rows(records, list(p.points), list(p.x), settings)
+    rows = sweep_rows(records, list(p.points), list(p.x), settings, compare=p.compare)
     write_csv(rows, COLUMNS, Path(snakemake.output.table))
-    plot(rows, snakemake.wildcards.sweep, Path(snakemake.output.table).with_suffix(""))
+    if p.compare:
+        plot(rows, snakemake.wildcards.sweep, Path(snakemake.output.table).with_suffix(""))
+    else:
+        plot_states(rows, snakemake.wildcards.sweep, Path(snakemake.output.table).with_suffix(""))
 
 
 if "snakemake" in globals():

@@ -37,6 +37,18 @@ schedule:
 tolerance:
   values: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-9]
 
+# Extreme but legal inputs (the stress tests too slow for the test suite): each must give
+# a valid packing or a refusal that names the cause.  Listed with cost, final state and
+# residuals; no reference (they are other physics).  Name -> engine overrides.
+extreme:
+  seeds: 2
+  points:
+    mu0: {mu: 0.0}
+    mu10_A: {mu: 10.0, model: A}
+    mu10_B: {mu: 10.0, model: B}
+    P1: {target_pressure: 1.0}
+    P1000: {target_pressure: 1000.0}
+
 # The spectrum's fast path against the direct sum (benchmarks/spectrum_fast_path.py).
 fast_path: {n: 16000, n_max: 64}
 

@@ -14,6 +14,7 @@ schedule:
   rate_5e-5_adaptive: {engine: {compression_rate: 5.0e-5, compression_steps: 200, check_interval: 200}}
 tolerance:
   values: [1.0e-6, 1.0e-8]
+extreme: {seeds: 1, points: {mu10_B: {mu: 10.0, model: B}}}
 fast_path: {n: 400, n_max: 8}
 throughput: {n: 400, steps: 200, repeats: 1, ranks: 2}
 samples: {counts: [2], subsets: 2, resamples: 50}

@@ -41,6 +41,7 @@ def sweep_points():
         "schedule": {name: (p.get("engine", {}), p.get("seeds", seeds)) for name, p in BENCH["schedule"].items()},
         "tolerance": {f"tol{tol:.0e}": ({"final_force_tolerance": tol}, seeds)
                       for tol in sorted(BENCH["tolerance"]["values"])},
+        "extreme": {name: (engine, BENCH["extreme"]["seeds"]) for name, engine in BENCH["extreme"]["points"].items()},
     }
     return sweeps
 
@@ -51,7 +52,9 @@ SWEEP_X = {  # what each sweep's points stand for on a plot
     "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
     "schedule": list(range(len(BENCH["schedule"]))),
     "tolerance": sorted(BENCH["tolerance"]["values"]),
+    "extreme": list(range(len(BENCH["extreme"]["points"]))),
 }
+NO_REFERENCE = ("extreme",)  # sweeps whose points are other physics, not approximations
 
 
 def point_engine(wildcards):
@@ -103,6 +106,7 @@ rule bench_sweep:
         nu_window=ANALYSIS.get("nu_window", [0.1, 1.5]),
         eta_window=ANALYSIS.get("eta_window", [2.0, 8.0]),
         radii=ANALYSIS.get("radii", 16),
+        compare=lambda w: w.sweep not in NO_REFERENCE,
     conda:
         STUDY_ENV
     script:

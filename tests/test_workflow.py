@@ -113,7 +113,7 @@ def test_tiny_benchmark_target_end_to_end(project):
     bench = project / "results" / "benchmarks"
     tables = {path.stem: read_table(path) for path in bench.glob("*.csv")}
     assert set(tables) == {"timestep", "timestep_unchecked", "schedule", "tolerance", "spectrum_fast_path",
-                           "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules"}
+                           "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules", "extreme"}
     for sweep in ("timestep", "schedule", "tolerance"):
         assert (bench / f"{sweep}.pdf").stat().st_size > 0
         reference = tables[sweep][0]
@@ -122,6 +122,7 @@ def test_tiny_benchmark_target_end_to_end(project):
     unchecked = tables["timestep_unchecked"][-1]
     assert int(unchecked["ok"]) == 0 and any(
         cause in unchecked["failures"] for cause in ("runaway overlap", "non-finite", "Lost atoms"))
+    assert int(tables["extreme"][0]["ok"]) == 1  # mu = 10, model B: a valid packing
     stock, plugin_a, plugin_b = tables["throughput_1rank"]
     assert float(stock["ratio_to_stock"]) == 1.0 and float(plugin_a["atom_steps_per_second"]) > 0
     rules = {row["rule"]: row for row in tables["study_rules"]}
