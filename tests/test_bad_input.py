@@ -16,8 +16,10 @@ FAST = Path(__file__).with_name("fast_engine.yaml")
 
 
 def run_cli(tmp_path, capsys, *settings: str) -> tuple[int, str, Path]:
+    """The engine's command line, with a checkpoint folder beside the output (as the workflow)."""
     out = tmp_path / "packing.nc"
-    args = ["--n-particles", "64", "--seed", "1", "--out", str(out), "--config", str(FAST), "--quiet"]
+    args = ["--n-particles", "64", "--seed", "1", "--out", str(out), "--config", str(FAST), "--quiet",
+            "--checkpoint-dir", str(tmp_path / "packing.ckpt")]
     for item in settings:
         args += ["--set", item]
     status = main(args)

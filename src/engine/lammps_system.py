@@ -133,6 +133,11 @@ class BlowUpError(RuntimeError):
     """The dynamics blew up; the message names the cause and a safe timestep."""
 
 
+def is_timestep_failure(error: Exception) -> bool:
+    """A blow-up or the plugin's timestep refusal: resuming the run would fail again."""
+    return isinstance(error, BlowUpError) or "timestep too large" in str(error)
+
+
 def explain_blow_up(error: Exception, lmp, timestep: float, steps_per_collision: float,
                     default_steps_per_collision: float) -> Exception:
     """``error`` itself, or, if it says the dynamics blew up, a :class:`BlowUpError` that adds

@@ -54,7 +54,7 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
 
     ``start`` (a :class:`~engine.lammps_system.DiskState`) replaces the seeded random
     start; it is validated first."""
-    from .lammps_system import explain_blow_up
+    from .lammps_system import explain_blow_up, is_timestep_failure
     from .packing_io import packing_dataset, write_atomically
     from .protocol import JammingProtocol
     from .runtime import start_lammps
@@ -66,8 +66,11 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
             result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose,
                                      start=start).run()
         except Exception as error:
-            raise explain_blow_up(error, lmp, params.timestep, params.steps_per_collision,
-                                  engine_parameters().steps_per_collision) from None
+            failure = explain_blow_up(error, lmp, params.timestep, params.steps_per_collision,
+                                      engine_parameters().steps_per_collision)
+            if rank == 0 and checkpoint_dir is not None and is_timestep_failure(failure):
+                shutil.rmtree(checkpoint_dir, ignore_errors=True)  # a resumed run would fail the same way
+            raise failure from None
         if rank == 0:
             write_atomically(packing_dataset(result, params, seed), out)
             if checkpoint_dir is not None:
