@@ -30,8 +30,13 @@ def read_job(path: Path) -> dict:
 
 
 def jobs_by_rule(rules_dir: Path, files: list[Path]) -> dict[str, list[dict]]:
+    """The jobs of each rule (the first folder under ``rules_dir``); jobs without a benchmark
+    file (made by a run that did not time them) are left out: ``jobs`` counts timed jobs."""
     out: dict[str, list[dict]] = {}
     for path in sorted(Path(f) for f in files):
+        if not path.exists():
+            print(f"no benchmark file {path}: its job is not counted")
+            continue
         rule = path.relative_to(rules_dir).parts[0]
         job = read_job(path)
         job["rule"], job["key"] = rule, path.relative_to(rules_dir / rule).with_suffix("")
@@ -62,6 +67,7 @@ def plot(rows: list[dict], stem: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
 
     per_rule = [r for r in rows if "cpu_total_s" in r and "max_rss_mb" in r]
     fig, ax = plt.subplots(figsize=(5.5, 3.2), constrained_layout=True)
@@ -70,6 +76,7 @@ def plot(rows: list[dict], stem: Path) -> None:
         ax.annotate(f"{r['jobs']} jobs, {r['wall_total_s']:.0f} s", (r["wall_total_s"], i), fontsize=7,
                     xytext=(3, -3), textcoords="offset points")
     ax.set_xscale("log")
+    ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels of a short log axis overlap
     ax.set_xlabel("summed wall time of the rule's jobs [s]")
     span = [r for r in rows if r["rule"].startswith("study")][0]["wall_total_s"]
     ax.set_title(f"Default study by rule (Snakemake benchmark files); study wall time {span / 60:.1f} min", fontsize=8)

@@ -192,7 +192,9 @@ rule bench_study_rules:
         # this study's jobs only (the folder may hold files of earlier configurations)
         files=[f"{BENCH_DIR}/rules/packing/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
         + [f"{BENCH_DIR}/rules/spectrum/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
-        + [f"{BENCH_DIR}/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES],
+        + [f"{BENCH_DIR}/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES]
+        + [f"{BENCH_DIR}/rules/tables/{t}.tsv" for t in ("packings_table", "exponents_table", "claims", "provenance")]
+        + [f"{BENCH_DIR}/rules/figures/{f}.tsv" for f in FIGURES],
     conda:
         STUDY_ENV
     script:

@@ -17,6 +17,8 @@ rule fig1_fields:
         png=report("results/figures/fig1_fields.png", category="Figures", caption="../docs/report/fig1.rst"),
     params:
         cutoff=ANALYSIS.get("field_cutoff", 2.0),
+    benchmark:
+        "results/benchmarks/rules/figures/fig1_fields.tsv"
     conda:
         STUDY_ENV
     script:
@@ -30,6 +32,8 @@ rule fig2_cartesian_matrix:
     output:
         pdf="results/figures/fig2_cartesian_matrix.pdf",
         png=report("results/figures/fig2_cartesian_matrix.png", category="Figures", caption="../docs/report/fig2.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig2_cartesian_matrix.tsv"
     conda:
         STUDY_ENV
     script:
@@ -43,6 +47,8 @@ rule fig3_radial_matrix:
     output:
         pdf="results/figures/fig3_radial_matrix.pdf",
         png=report("results/figures/fig3_radial_matrix.png", category="Figures", caption="../docs/report/fig3.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig3_radial_matrix.tsv"
     conda:
         STUDY_ENV
     script:
@@ -56,6 +62,8 @@ rule fig4_off_diagonal:
     output:
         pdf="results/figures/fig4_off_diagonal.pdf",
         png=report("results/figures/fig4_off_diagonal.png", category="Figures", caption="../docs/report/fig4.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig4_off_diagonal.tsv"
     conda:
         STUDY_ENV
     script:
@@ -71,6 +79,8 @@ rule fig5_pressure_torque:
     output:
         pdf="results/figures/fig5_pressure_torque.pdf",
         png=report("results/figures/fig5_pressure_torque.png", category="Figures", caption="../docs/report/fig5.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig5_pressure_torque.tsv"
     conda:
         STUDY_ENV
     script:
@@ -84,6 +94,8 @@ rule fig6_variance_frictional:
     output:
         pdf="results/figures/fig6_variance_frictional.pdf",
         png=report("results/figures/fig6_variance_frictional.png", category="Figures", caption="../docs/report/fig6.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig6_variance_frictional.tsv"
     conda:
         STUDY_ENV
     script:
@@ -97,6 +109,8 @@ rule fig7_variance_frictionless:
     output:
         pdf="results/figures/fig7_variance_frictionless.pdf",
         png=report("results/figures/fig7_variance_frictionless.png", category="Figures", caption="../docs/report/fig7.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig7_variance_frictionless.tsv"
     conda:
         STUDY_ENV
     script:
@@ -111,6 +125,8 @@ rule fig8_force_chains:
     output:
         pdf="results/figures/fig8_force_chains.pdf",
         png=report("results/figures/fig8_force_chains.png", category="Figures", caption="../docs/report/fig8.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig8_force_chains.tsv"
     conda:
         STUDY_ENV
     script:
@@ -125,6 +141,8 @@ rule fig9_switch_protocol:
     output:
         pdf="results/figures/fig9_switch_protocol.pdf",
         png=report("results/figures/fig9_switch_protocol.png", category="Figures", caption="../docs/report/fig9.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/fig9_switch_protocol.tsv"
     conda:
         STUDY_ENV
     script:

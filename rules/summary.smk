@@ -8,6 +8,8 @@ rule packings_table:
         "results/summary/packings.csv",
     params:
         spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+    benchmark:
+        "results/benchmarks/rules/tables/packings_table.tsv"
     conda:
         STUDY_ENV
     script:
@@ -21,6 +23,8 @@ rule exponents_table:
         "results/summary/exponents.csv",
     params:
         conditions=[c for c in CONDITIONS for n in SIZES],
+    benchmark:
+        "results/benchmarks/rules/tables/exponents_table.tsv"
     conda:
         STUDY_ENV
     script:
@@ -38,6 +42,8 @@ rule claims:
     params:
         confidence=ANALYSIS.get("confidence", 0.95),
         roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
+    benchmark:
+        "results/benchmarks/rules/tables/claims.tsv"
     conda:
         STUDY_ENV
     script:
@@ -49,6 +55,8 @@ rule provenance:
         report("results/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
     params:
         config=config,
+    benchmark:
+        "results/benchmarks/rules/tables/provenance.tsv"
     conda:
         STUDY_ENV
     script:

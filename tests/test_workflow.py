@@ -127,6 +127,7 @@ def test_tiny_benchmark_target_end_to_end(project):
     assert float(stock["ratio_to_stock"]) == 1.0 and float(plugin_a["atom_steps_per_second"]) > 0
     rules = {row["rule"]: row for row in tables["study_rules"]}
     assert int(rules["packing"]["jobs"]) == 12 and float(rules["packing"]["wall_total_s"]) > 0
+    assert int(rules["figures"]["jobs"]) == 9 and int(rules["tables"]["jobs"]) == 4
     summary = (bench / "summary.md").read_text()
     assert "## Timestep" in summary and "gran/hertz/history" in summary
 
