@@ -8,9 +8,11 @@ For each point (the first is the reference):
   over seeds), largest force/torque residual, largest balance residuals of Eqs. (div)
   and (mech) over the spectra;
 * from the point's ensemble (:func:`analysis.ensemble.ensemble_dataset`): the low-k
-  C_ring_11 (mean over the lowest shells, standard error over samples), the spread of the
-  four off-diagonal radial entries C_ring_13, 14, 23, 24 (which coincide under balance,
-  paper Fig. 4) relative to C_ring_11 at the lowest shell, and nu, eta with intervals;
+  C_ring_11 (mean over the lowest shells, standard error over samples); the off-diagonal
+  C_ring_13 over C_ring_11 there (zero by symmetry in the ensemble mean: what is left is
+  sample noise, the "numerical inaccuracies" of the paper's Fig. 4); the spread of the four
+  off-diagonal entries C_ring_13, 14, 23, 24 (equal wherever balance, Eq. mech, holds)
+  relative to C_ring_11 at the lowest shell; nu, eta with intervals;
 * errors against the reference: differences of the means, each with its standard
   error.  Where a point and the reference have packings of the same seeds (the same
   start), phi, P and z are compared seed by seed (``pairing`` = "paired": mean and
@@ -36,7 +38,8 @@ COLUMNS = [
     "point", "x", "runs", "ok", "wall_s", "cpu_s", "peak_rss_mb", "md_steps",
     "phi", "phi_se", "pressure", "pressure_se", "z", "z_se", "max_force_residual", "max_torque_residual",
     "divergence_residual", "radial_12_residual", "radial_34_residual",
-    "C11_low_k", "C11_low_k_se", "off_diagonal_spread", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high",
+    "C11_low_k", "C11_low_k_se", "C13_low_k_rel", "C13_low_k_rel_se",
+    "off_diagonal_spread", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high",
     "d_phi", "d_phi_se", "d_z", "d_z_se", "d_pressure", "d_pressure_se", "rel_d_C11", "rel_d_C11_se",
     "pairing", "wall_ratio", "failures",
 ]
@@ -74,7 +77,10 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, nu_window, eta_wind
     low = slice(0, low_k_shells)
     off = np.array([c[0, 2, 0], c[0, 3, 0], c[1, 2, 0], c[1, 3, 0]]).real
     a = ens.attrs
-    return {"C11_low_k": float(np.mean(c[0, 0, low].real)),
+    c11 = float(np.mean(c[0, 0, low].real))
+    return {"C11_low_k": c11,
+            "C13_low_k_rel": float(np.mean(c[0, 2, low].real)) / c11,
+            "C13_low_k_rel_se": float(np.sqrt(np.sum(e[0, 2, low].real ** 2)) / low_k_shells) / c11,
             "C11_low_k_se": float(np.sqrt(np.sum(e[0, 0, low].real ** 2)) / low_k_shells),
             "off_diagonal_spread": float((off.max() - off.min()) / c[0, 0, 0].real),
             "nu": a["nu"], "nu_low": a["nu_low"], "nu_high": a["nu_high"],
