@@ -92,3 +92,15 @@ def test_bad_start_is_refused(tmp_path, positions, message):
     with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)")):
         make_packing(params, 3, 0, tmp_path / "packing.nc", start=start_state(positions), verbose=False)
     assert_no_output(tmp_path)
+
+
+def test_a_system_too_large_for_the_memory_is_refused_before_running(tmp_path):
+    from engine.runtime import refuse_if_too_large
+
+    refuse_if_too_large(10**6, available=24e9)  # 1e6 disks fit in 24 GB (measured: 1.5 GB)
+    with pytest.raises(MemoryError, match=r"N = 100000000 disks need about 300 GB but 24 GB are available"):
+        refuse_if_too_large(10**8, available=24e9)
+    params = parameters_from_args(FAST, [])
+    with pytest.raises(MemoryError, match="this machine holds up to about N ="):
+        make_packing(params, 10**12, 1, tmp_path / "packing.nc", verbose=False)
+    assert_no_output(tmp_path)

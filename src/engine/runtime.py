@@ -51,3 +51,32 @@ def start_lammps(log: str | None = None, screen: bool = False, comm=None):
         _PLUGIN_LOADED = True
     return lmp
 
+
+
+# Memory of a run, measured by benchmarks/large_n.py (dilute start, one rank): ~130 MB for
+# LAMMPS and Python, then 1.4 kB per disk at N = 1e6.  Dense packings hold about twice
+# the neighbours, so the estimate doubles the per-disk part.
+BASE_MEMORY_BYTES = 130e6
+MEMORY_PER_DISK_BYTES = 3.0e3
+
+
+def available_memory_bytes() -> float | None:
+    """MemAvailable of /proc/meminfo, or None where there is none (not Linux)."""
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return float(line.split()[1]) * 1024.0
+    except OSError:
+        return None
+    return None
+
+
+def refuse_if_too_large(n_particles: int, available: float | None = None) -> None:
+    """Refuse, before anything is allocated, a system this machine's memory cannot hold."""
+    available = available_memory_bytes() if available is None else available
+    needed = BASE_MEMORY_BYTES + MEMORY_PER_DISK_BYTES * n_particles
+    if available is not None and needed > available:
+        largest = int((available - BASE_MEMORY_BYTES) / MEMORY_PER_DISK_BYTES)
+        raise MemoryError(f"N = {n_particles} disks need about {needed / 1e9:.3g} GB but {available / 1e9:.3g} GB "
+                          f"are available; this machine holds up to about N = {largest:.3g} "
+                          "on one rank (several machines with MPI hold more)")

@@ -57,11 +57,13 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
     from .lammps_system import explain_blow_up, is_timestep_failure
     from .packing_io import packing_dataset, write_atomically
     from .protocol import JammingProtocol
-    from .runtime import start_lammps
+    from .runtime import refuse_if_too_large, start_lammps
 
     lmp = start_lammps()
     try:
         rank = int(lmp.extract_setting("world_rank"))
+        if int(lmp.extract_setting("world_size")) == 1:  # ranks may span machines, each with its share
+            refuse_if_too_large(n_particles)
         try:
             result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose,
                                      start=start).run()
