@@ -52,10 +52,10 @@ def one_size(n: int, steps: int) -> dict:
 
 
 def machine_memory_gb() -> float:
-    for line in Path("/proc/meminfo").read_text().splitlines():
-        if line.startswith("MemTotal:"):
-            return int(line.split()[1]) / 1024**2
-    return float("nan")
+    from engine.runtime import meminfo_bytes
+
+    total = meminfo_bytes("MemTotal")
+    return float("nan") if total is None else total / 1024**3
 
 
 def main() -> None:

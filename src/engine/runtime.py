@@ -60,11 +60,12 @@ BASE_MEMORY_BYTES = 130e6
 MEMORY_PER_DISK_BYTES = 3.0e3
 
 
-def available_memory_bytes() -> float | None:
-    """MemAvailable of /proc/meminfo, or None where there is none (not Linux)."""
+def meminfo_bytes(field: str) -> float | None:
+    """A field of /proc/meminfo ("MemTotal", "MemAvailable") in bytes, or None where there
+    is none (not Linux)."""
     try:
         for line in Path("/proc/meminfo").read_text().splitlines():
-            if line.startswith("MemAvailable:"):
+            if line.startswith(f"{field}:"):
                 return float(line.split()[1]) * 1024.0
     except OSError:
         return None
@@ -73,7 +74,7 @@ def available_memory_bytes() -> float | None:
 
 def refuse_if_too_large(n_particles: int, available: float | None = None) -> None:
     """Refuse, before anything is allocated, a system this machine's memory cannot hold."""
-    available = available_memory_bytes() if available is None else available
+    available = meminfo_bytes("MemAvailable") if available is None else available
     needed = BASE_MEMORY_BYTES + MEMORY_PER_DISK_BYTES * n_particles
     if available is not None and needed > available:
         largest = int((available - BASE_MEMORY_BYTES) / MEMORY_PER_DISK_BYTES)
