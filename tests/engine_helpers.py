@@ -48,3 +48,13 @@ def lammps_with(state: DiskState, contact_law: LawParameters, timestep: float = 
     lmp = start_lammps()
     create_system(lmp, state, contact_law, TEST_CHECKS, timestep, integrate_rotation=integrate_rotation)
     return lmp
+
+
+def contact_force_components(ds) -> tuple[np.ndarray, np.ndarray]:
+    """Normal and tangential components (F_n, F_t) of each contact force of a packing
+    file, along the branch vector and its rotation by +90 degrees."""
+    d = ds["branch"].values
+    n = d / np.linalg.norm(d, axis=1)[:, None]
+    t = np.stack([-n[:, 1], n[:, 0]], axis=1)
+    force = ds["force"].values
+    return np.sum(force * n, axis=1), np.sum(force * t, axis=1)

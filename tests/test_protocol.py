@@ -10,6 +10,7 @@ import pytest
 from engine.contact_law import find_overlapping_pairs
 from engine.packing_io import read_packing
 from engine.simulate import make_packing, parameters_from_args
+from engine_helpers import contact_force_components
 
 FAST = Path(__file__).with_name("fast_engine.yaml")
 N = 64
@@ -100,11 +101,7 @@ def test_contacts_are_consistent_with_positions_and_net_forces(made):
 
 def test_coulomb_limit_holds_on_every_contact(made):
     params, ds = made
-    d = ds["branch"].values
-    n = d / np.linalg.norm(d, axis=1)[:, None]
-    t = np.stack([-n[:, 1], n[:, 0]], axis=1)
-    fn = np.sum(ds["force"].values * n, axis=1)
-    ft = np.sum(ds["force"].values * t, axis=1)
+    fn, ft = contact_force_components(ds)
     assert np.all(fn > 0)
     mu = ds.attrs["mu"]
     roundoff = 1e-13 * np.linalg.norm(ds["force"].values, axis=1)  # projection of the stored vector

@@ -15,7 +15,7 @@ from engine.contact_law import evaluate_contacts, find_overlapping_pairs
 from engine.lammps_system import DiskState, read_forces, read_state
 from engine.packing_io import read_packing
 from engine.simulate import make_packing, parameters_from_args
-from engine_helpers import lammps_with, law, random_overlapping_state
+from engine_helpers import contact_force_components, lammps_with, law, random_overlapping_state
 
 TESTS = Path(__file__).resolve().parent
 FAST = TESTS / "fast_engine.yaml"
@@ -27,11 +27,7 @@ def assert_valid_packing(ds, params) -> None:
     assert ds.attrs["max_force_residual"] <= params.final_force_tolerance
     assert ds.attrs["max_torque_residual"] <= params.final_force_tolerance
     assert abs(ds.attrs["pressure"] / params.target_pressure - 1) <= params.pressure_tolerance
-    d = ds["branch"].values
-    n = d / np.linalg.norm(d, axis=1)[:, None]
-    t = np.stack([-n[:, 1], n[:, 0]], axis=1)
-    fn = np.sum(ds["force"].values * n, axis=1)
-    ft = np.sum(ds["force"].values * t, axis=1)
+    fn, ft = contact_force_components(ds)
     assert np.all(fn > 0)
     assert np.all(np.abs(ft) <= params.mu * fn + 1e-13 * np.abs(fn))
 
