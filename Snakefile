@@ -10,8 +10,14 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 import os
+import sys
 
-configfile: os.path.join(workflow.basedir, "config", "config.yaml")
+# The default study unless the command line names its own: a --configfile is a complete
+# study (engine settings from config/engine.yaml, nothing inherited from config.yaml).
+if not workflow.overwrite_configfiles:
+
+    configfile: os.path.join(workflow.basedir, "config", "config.yaml")
+
 
 validate(config, os.path.join(workflow.basedir, "config", "schema.yaml"))
 
@@ -31,4 +37,8 @@ rule all:
         expand("results/figures/{figure}.{ext}", figure=FIGURES, ext=("pdf", "png")),
 
 
-include: "rules/benchmarks.smk"  # ./study.sh benchmarks (after `all`: it times the whole study)
+# ./study.sh benchmarks (after `all`: it times the whole study); read only when a
+# benchmark target is on the command line (its settings are parsed only then)
+if any("benchmark" in argument for argument in sys.argv[1:]):
+
+    include: "rules/benchmarks.smk"

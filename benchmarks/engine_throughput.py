@@ -22,9 +22,10 @@ import numpy as np
 from analysis.outputs import write_csv
 from engine.contact_law import find_overlapping_pairs
 from engine.initial_state import random_start
-from engine.lammps_system import DiskState, create_system, read_state
+from engine.lammps_system import create_system, read_state
 from engine.params import engine_parameters
 from engine.runtime import start_lammps
+from engine.state import DiskState
 
 
 def dense_packing(n: int, seed: int):

@@ -25,6 +25,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+
 from analysis.outputs import write_text
 from analysis.spectrum_file import make_spectrum_file
 from engine.packing_io import read_packing
@@ -34,6 +36,18 @@ from engine.simulate import make_packing, parameters_from_args
 def cpu_seconds() -> float:
     usage = resource.getrusage(resource.RUSAGE_SELF)
     return usage.ru_utime + usage.ru_stime
+
+
+def sliding_fraction(ds) -> float:
+    """Fraction of contacts at the Coulomb limit, |F_t| >= mu F_n (1 - 1e-9)."""
+    mu = float(ds.attrs["mu"])
+    if mu == 0 or ds.sizes["contact"] == 0:
+        return 0.0
+    branch, force = ds["branch"].values, ds["force"].values
+    normal = branch / np.linalg.norm(branch, axis=1)[:, None]
+    fn = np.sum(force * normal, axis=1)
+    ft = normal[:, 0] * force[:, 1] - normal[:, 1] * force[:, 0]
+    return float(np.mean(np.abs(ft) >= mu * fn * (1 - 1e-9)))
 
 
 def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spectrum: Path) -> dict:
@@ -54,6 +68,9 @@ def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spect
             record.update(status="ok", md_steps=int(a["md_steps"]), cycles=int(a["compression_cycles"]),
                           packing_fraction=float(a["packing_fraction"]), pressure=float(a["pressure"]),
                           coordination=2.0 * ds.sizes["contact"] / n,
+                          jamming_packing_fraction=float(a["jamming_packing_fraction"]),
+                          sliding_fraction=sliding_fraction(ds),
+                          rollbacks=int((ds["trace_kind"].values == "rollback").sum()),
                           max_force_residual=float(a["max_force_residual"]),
                           max_torque_residual=float(a["max_torque_residual"]))
             spec = make_spectrum_file(packing, spectrum, n_max, tolerance)

@@ -20,9 +20,14 @@ SECTIONS = [  # (title, csv name, columns; None = all)
     ("Timestep with the plugin's check off: where the dynamics really fail", "timestep_unchecked.csv",
      ["point", "ok", "runs", "wall_s", "phi", "d_phi", "z", "d_z", "failures"]),
     ("Compression schedule (reference: the paper's)", "schedule.csv",
-     ["point", "ok", "runs", "wall_s", "wall_ratio", "md_steps", "phi", "d_phi", "d_phi_se", "z", "d_z", "d_z_se",
+     ["point", "ok", "runs", "wall_s", "wall_ratio", "md_steps", "rollbacks", "phi", "d_phi", "d_phi_se", "phi_J",
+      "d_phi_J", "d_phi_J_se", "z", "d_z", "d_z_se", "sliding",
       "pressure", "d_pressure", "d_pressure_se", "pairing",
       "rel_d_C11", "rel_d_C11_se", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high", "failures"]),
+    ("Adaptive timestep against a fixed dt = 1e-4, the paper's protocol (reference: fixed)", "timestep_control",
+     ["point", "ok", "runs", "wall_s", "wall_ratio", "md_steps", "rollbacks", "phi_J", "d_phi_J", "d_phi_J_se", "phi",
+      "d_phi", "d_phi_se", "z", "d_z", "d_z_se", "pressure", "d_pressure", "d_pressure_se", "sliding", "pairing",
+      "C11_low_k", "rel_d_C11", "rel_d_C11_se", "failures"]),
     ("Equilibrium tolerance against balance (Eqs. div, mech) and the off-diagonal blocks (Fig. 4)", "tolerance.csv",
      ["point", "ok", "wall_s", "md_steps", "max_force_residual", "max_torque_residual", "divergence_residual",
       "radial_12_residual", "radial_34_residual", "off_diagonal_spread", "C13_low_k_rel", "C13_low_k_rel_se",
@@ -31,6 +36,7 @@ SECTIONS = [  # (title, csv name, columns; None = all)
     ("Extreme but legal inputs: a valid packing or a refusal that names the cause", "extreme.csv",
      ["point", "ok", "runs", "wall_s", "md_steps", "phi", "pressure", "z", "max_force_residual", "max_torque_residual",
       "divergence_residual", "radial_12_residual", "radial_34_residual", "failures"]),
+    ("One packing at the paper's scale, faithful protocol, on MPI ranks (goal: <= 1 h)", "paper_scale.csv", None),
     ("Spectrum fast path against the direct sum", "spectrum_fast_path.csv", None),
     ("Contact law: plugin against stock gran/hertz/history, 1 rank", "throughput_1rank.csv", None),
     ("The same on several ranks", None, None),  # from the throughput_{n}ranks.csv file
@@ -73,6 +79,8 @@ def main(snakemake) -> None:
             paths = sorted(folder.glob("throughput_*ranks.csv"))
         elif name is None:
             paths = sorted(folder.glob("samples_N*.csv"))
+        elif not name.endswith(".csv"):
+            paths = sorted(folder.glob(f"{name}_N*.csv"), key=lambda p: int(p.stem.split("_N")[-1]))
         else:
             paths = [folder / name]
         lines += [f"## {title}", ""]

@@ -36,14 +36,16 @@ from analysis.outputs import save_figure, write_csv
 
 COLUMNS = [
     "point", "x", "runs", "ok", "wall_s", "cpu_s", "peak_rss_mb", "md_steps",
-    "phi", "phi_se", "pressure", "pressure_se", "z", "z_se", "max_force_residual", "max_torque_residual",
+    "phi", "phi_se", "phi_J", "phi_J_se", "sliding", "sliding_se", "rollbacks",
+    "pressure", "pressure_se", "z", "z_se", "max_force_residual", "max_torque_residual",
     "divergence_residual", "radial_12_residual", "radial_34_residual",
     "C11_low_k", "C11_low_k_se", "C13_low_k_rel", "C13_low_k_rel_se",
     "off_diagonal_spread", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high",
-    "d_phi", "d_phi_se", "d_z", "d_z_se", "d_pressure", "d_pressure_se", "rel_d_C11", "rel_d_C11_se",
+    "d_phi", "d_phi_se", "d_phi_J", "d_phi_J_se", "d_z", "d_z_se", "d_pressure", "d_pressure_se", "rel_d_C11", "rel_d_C11_se",
     "pairing", "wall_ratio", "failures",
 ]
-STATE = (("packing_fraction", "phi"), ("pressure", "pressure"), ("coordination", "z"))
+STATE = (("packing_fraction", "phi"), ("jamming_packing_fraction", "phi_J"), ("pressure", "pressure"),
+         ("coordination", "z"))
 
 
 def mean_se(values: list[float]) -> tuple[float, float]:
@@ -101,6 +103,8 @@ def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     row["by_seed"] = {r["seed"]: r for r in ok}
     for key, column in STATE:
         row[column], row[f"{column}_se"] = mean_se([r[key] for r in ok])
+    row["sliding"], row["sliding_se"] = mean_se([r["sliding_fraction"] for r in ok])
+    row["rollbacks"] = float(np.mean([r["rollbacks"] for r in ok]))
     for key in ("max_force_residual", "max_torque_residual", "divergence_residual", "radial_12_residual",
                 "radial_34_residual"):
         row[key] = float(np.max([r[key] for r in ok]))

@@ -11,9 +11,8 @@ seeds: 8                    # packings per sweep point, unless a point says othe
 condition: {mu: 1.0, model: A, protocol: standard}   # the study's frictional_A
 low_k_shells: 2             # "low-k C_ring_11": mean over this many lowest shells
 
-# The DEM timestep [time].  Step-counted settings (compression_steps, check_interval,
-# relaxation caps) and the compression rate per step are rescaled with dt, so that every
-# point runs the same physical protocol.  The reference is the smallest dt.
+# A fixed DEM timestep [time] (adaptive_timestep off).  The schedule is physical (rates
+# per unit time), so every point runs the same protocol.  The reference is the smallest dt.
 timestep:
   values: [2.5e-5, 5.0e-5, 1.0e-4, 2.0e-4, 3.0e-4, 5.0e-4]
   # the same, with the plugin's timestep check switched off (steps_per_collision ~ 0):
@@ -22,15 +21,29 @@ timestep:
   unchecked_seeds: 2
 
 # Compression schedules: name -> engine overrides (and seeds).  The first is the
-# reference: the paper's schedule (1e5 steps at 5e-8 per step, 5e5 relaxation steps).
+# reference: the paper's schedule (strain rate 5e-4 per unit time, stages of 5e-3,
+# fixed relaxations of 50 time units; = 1e5 steps at 5e-8 and 5e5 steps at dt = 1e-4).
 schedule:
-  paper_fixed: {seeds: 3, engine: {compression_rate: 5.0e-8, compression_steps: 100000, relaxation: fixed,
-                                   relaxation_steps: 500000}}
-  paper_rate_adaptive: {seeds: 4, engine: {compression_rate: 5.0e-8, compression_steps: 100000}}
-  rate_5e-7_adaptive: {engine: {compression_rate: 5.0e-7, compression_steps: 20000}}
-  default: {engine: {}}     # the default study: 5e-6 per step, 2000 steps a cycle, adaptive
-  default_fixed: {engine: {relaxation: fixed, relaxation_steps: 50000}}
-  rate_5e-5_adaptive: {engine: {compression_rate: 5.0e-5, compression_steps: 200, check_interval: 200}}
+  paper_fixed: {seeds: 3, engine: {strain_rate: 5.0e-4, relaxation: fixed}}
+  paper_rate_adaptive: {seeds: 4, engine: {strain_rate: 5.0e-4}}
+  default: {engine: {}}     # the default study: 10x the paper's rate, adaptive relaxations
+  default_fixed: {engine: {relaxation: fixed, relaxation_time: 5.0}}
+  rate_5e-2_adaptive: {engine: {strain_rate: 5.0e-2}}
+
+# The adaptive timestep against a fixed dt = 1e-4 on the paper's protocol (its rate and
+# stage strain, adaptive relaxations, from phi = 0.45), at sizes where the low-k shells
+# say something, same seeds: cost, phi_J, phi, z, P and low-k C_ring_11 side by side.
+timestep_control:
+  sizes: [512, 2048]
+  seeds: 8
+  fixed_timestep: 1.0e-4
+  engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
+
+# One packing at the paper's scale with the fastest faithful settings: config/engine.yaml
+# alone (the paper's rate and stage strain from its dilute phi = 0.30, adaptive
+# relaxations and timestep; not the study's engine section), on MPI ranks, timed; it resumes from its checkpoint, and its wall time adds up over resumes.
+# Goal (issue 9): <= 1 hour on this 2-core machine.
+paper_scale: {n: 16000, seed: 1, ranks: 2, goal_seconds: 3600, engine: {}}
 
 # Equilibrium tolerance (final_force_tolerance: max |F_i| / mean contact force, and the
 # same for torques).  The smallest is the reference.

@@ -11,7 +11,9 @@ timestep:
   unchecked_seeds: 1
 schedule:
   default: {engine: {}}
-  rate_5e-5_adaptive: {engine: {compression_rate: 5.0e-5, compression_steps: 200, check_interval: 200}}
+  rate_5e-1_adaptive: {engine: {strain_rate: 0.5, stage_strain: 0.02}}
+timestep_control: {sizes: [32], seeds: 2, fixed_timestep: 1.0e-4, engine: {}}
+paper_scale: {n: 64, seed: 1, ranks: 2, goal_seconds: 3600, engine: {}}
 tolerance:
   values: [1.0e-6, 1.0e-8]
 extreme: {seeds: 1, points: {mu10_B: {mu: 10.0, model: B}}}

@@ -1,20 +1,13 @@
-# The default, embedded study: every figure and table on a 2-core laptop in about
-# 15-20 minutes (measured: see README).  Small systems (N = 128 and 256 disks, 10
-# samples per condition) with a fast compression schedule: 0.01 strain per cycle at
-# 5e-6 per MD step instead of the paper's 5e-3 at 5e-8, and adaptive relaxations.
+# The default, embedded study: every figure and table on a 2-core laptop (time measured:
+# README).  Small systems (N = 128 and 256 disks, 10 samples per condition), with the
+# paper's protocol (compression only, the paper's stage strain 5e-3 and added damping,
+# adaptive relaxations and timestep) at 10x the paper's compression rate.  A --configfile
+# replaces this file: its engine section overrides config/engine.yaml only.
 # For the paper's scale use config/paper.yaml on a cluster.
 engine:
-  timestep: 1.0e-4              # [time] ~50 steps per Hertz collision at the target pressure
-  initial_packing_fraction: 0.45
-  compression_rate: 5.0e-6      # per MD step (paper: 5e-8), for the time budget
-  compression_steps: 2000       # [steps] per compression stage (paper: 1e5)
-  check_interval: 1000
-  rest_speed: 1.0e-3            # [length/time] dilute gas "at rest" (relaxation ends)
-  global_damping: 5.0           # [mass/time]
-  max_relaxation_steps: 100000
-  relaxed_force_tolerance: 1.0e-3
-  final_force_tolerance: 1.0e-8
-  max_final_relaxation_steps: 1000000
+  initial_packing_fraction: 0.45  # still dilute (random insertion jams near 0.55); saves the
+                                  # 40 stages from 0.30 in which nothing touches
+  strain_rate: 5.0e-3           # [1/time] 10x the paper's 5e-4, for the time budget
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
   - {name: frictional_B, mu: 1.0, model: B, protocol: standard}

@@ -23,11 +23,23 @@ coulomb_cap: elastic        # the cap is mu times the elastic normal force k_n D
                             # the velocity, so a slipping contact cannot be pushed past it by damping.
 
 # --- integration ---
-timestep: 1.0e-4            # [time] MD timestep; the plugin stops the run if it exceeds the Hertz
-                            # collision time at the current overlaps / steps_per_collision.
-                            # Benchmark (N = 128, P = 10): 2e-4 is refused at the final overlaps
-                            # in 3 of 8 packings (safe there: 1.9e-4); 1e-4 passes in all and
-                            # agrees with 2.5e-5 within the sample scatter (README, Benchmarks)
+timestep: 1.0e-4            # [time] MD timestep when adaptive_timestep is off, and the reference
+                            # timestep at which the paper's per-step schedule (below) is defined.
+                            # The plugin stops the run if it exceeds the Hertz collision time at the
+                            # current overlaps / steps_per_collision.  Benchmark (N = 128, P = 10):
+                            # 2e-4 is refused at the final overlaps in 3 of 8 packings (safe there:
+                            # 1.9e-4); 1e-4 passes in all and agrees with 2.5e-5 within the sample
+                            # scatter (README, Benchmarks)
+adaptive_timestep: true     # every check_interval steps, use the largest timestep that resolves the
+                            # collisions the next stretch can see (src/engine/timestep.py): the
+                            # dilute phase (few, shallow contacts, slow grains) then takes far fewer
+                            # steps, while the physical schedule (rates per unit time) is unchanged
+max_timestep: 2.0e-3        # [time] cap of the adaptive timestep: the drag global_damping * dt stays
+                            # ~1e-3 per step and a grain at the dilute phase's speeds (< 1e-2)
+                            # moves < 1e-4 of the neighbour skin per step
+timestep_safety: 0.5        # fraction of the safe timestep the adaptive timestep uses (the plugin
+                            # refuses dt > t_c / steps_per_collision; 0.5 leaves room for overlaps
+                            # to grow 16x within one stretch of check_interval steps)
 steps_per_collision: 20     # minimum MD steps per Hertz collision (half period of the stiffest
                             # contact mode, normal or tangential+rotational); 20 keeps the
                             # velocity-Verlet energy error of a collision below ~1%
@@ -39,29 +51,52 @@ global_damping: 1.0         # [mass/time] "added damping" of the paper: fix visc
                             # dilute gas come to rest; ~1/100 of the contact frequency at the target
 
 # --- protocol (paper Sec. II): compression cycles to the target pressure ---
+# The schedule is physical: rates per unit time and durations in time units.  The
+# paper's per-MD-step numbers define it at the reference timestep 1e-4 (the paper does
+# not state its timestep; 1e-4 is ours, see above).
 initial_packing_fraction: 0.30   # dilute, overlap-free random start (paper: "dilute")
 target_pressure: 10.0       # [force/length] paper leaves it open; gives mean overlaps ~1e-3 of
                             # a diameter: jammed, yet Hertz stays in its small-strain regime
 pressure_tolerance: 0.05    # relative: the final relaxed P lies within target * (1 +- tol)
-compression_rate: 5.0e-8    # per MD step (paper: 5e-8); what it measures: see rate_measure
-rate_measure: length        # "length": each box side shrinks by this fraction per step
-                            # (LAMMPS fix deform erate); "area": the area does
-compression_steps: 100000   # [steps] one compression stage (paper: 1e5)
-relaxation_steps: 500000    # [steps] one relaxation stage (paper: 5e5)
-relaxation: adaptive        # "fixed": every relaxation runs relaxation_steps (paper);
-                            # "adaptive": it ends once its purpose is met (at rest and balanced),
+strain_rate: 5.0e-4         # [1/time] compression rate (paper: 5e-8 per MD step = 5e-4 per unit
+                            # time at the reference timestep); what it measures: see rate_measure
+rate_measure: length        # "length": each box side shrinks at this true strain rate (the
+                            # paper's "rate" read as LAMMPS fix deform's); "area": the area does
+stage_strain: 5.0e-3        # strain of one compression stage, -ln(L_after/L_before) of a side
+                            # (paper: 1e5 MD steps at 5e-8 per step).  The stage stops short of
+                            # it where the last jammed states predict the target closer, and a
+                            # stage that overshoots the target is undone and retried smaller:
+                            # the protocol only ever compresses (src/engine/protocol.py)
+relaxation: adaptive        # "fixed": every relaxation lasts relaxation_time (paper);
+                            # "adaptive": it ends once its purpose is met (at rest or balanced),
                             # checked every check_interval steps, and never runs past
-                            # max_relaxation_steps
-check_interval: 2000        # [steps] adaptive relaxation: steps between convergence checks
-max_relaxation_steps: 2000000  # [steps] adaptive: cap on one relaxation stage
-rest_speed: 1.0e-6          # [length/time] "at rest": every grain slower than this (dilute gas)
+                            # max_relaxation_time
+relaxation_time: 50.0       # [time] one relaxation stage, fixed schedule (paper: 5e5 MD steps)
+check_interval: 1000        # [steps] between convergence checks and timestep updates
+max_relaxation_time: 200.0  # [time] adaptive: cap on one relaxation stage (2e6 steps at 1e-4)
+overshoot_time: 10.0        # [time] adaptive: a relaxation still above the target window after this
+                            # long (10 damping times 1/global_damping) ends and its stage is undone;
+                            # measured (N = 1024, paper's rate): frictional states at P ~ 100 can
+                            # creep for the whole max_relaxation_time without settling
+rest_speed_fraction: 0.01   # a dilute (unjammed) relaxation ends when every grain moves slower
+                            # than this fraction of the compression's affine speed across a mean
+                            # diameter (strain_rate * 0.84: 4.2e-6 at the paper's rate): leftover
+                            # motion is then negligible beside what the next stage imposes
 relaxed_force_tolerance: 1.0e-4  # max |F_i| / mean contact force that ends an intermediate relaxation
 final_force_tolerance: 1.0e-8    # the same for the final state; also bounds max |tau_i| / mean
                                  # |tau_ij|.  Benchmark (N = 128): the balance identities then hold
                                  # to ~2e-9, nothing reported changes between 1e-3 and 1e-8, and
                                  # 1e-9 costs 4x (README, Benchmarks)
-max_final_relaxation_steps: 5000000  # [steps] cap on the final relaxation before giving up
+max_final_relaxation_time: 500.0 # [time] cap on the final relaxation before compressing on
 jamming_pressure: 1.0e-3    # [force/length] a relaxed state above this pressure is jammed
-                            # (friction-switch protocol: where mu is switched back on)
-max_cycles: 400             # compression cycles before the run gives up
-protocol: standard          # "standard" or "friction_switch" (mu = 0 until jamming, paper Sec. IV.C)
+max_cycles: 2000            # compression cycles (rolled-back ones included) before giving up: the
+                            # paper's schedule needs ~100 from phi = 0.3
+protocol: standard          # "standard", or "friction_switch" (paper Sec. IV.C): mu = 0 until the
+                            # first jammed relaxed state, then mu restored and compression
+                            # continued with friction to the target
+switch_pressure: 1.0        # [force/length] friction_switch: mu is restored at the first jammed
+                            # frictionless state at or below this pressure (stages above it are
+                            # undone and retried smaller, aiming at half of it): "from the point
+                            # of jamming" (Sec. IV.C).  A tenth of the target: with P^(2/3) ~
+                            # phi - phi_J, friction acts over >= 78 % of the compression from
+                            # jamming to the target

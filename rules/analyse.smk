@@ -7,8 +7,8 @@ rule spectrum:
     output:
         "results/spectra/{condition}/N{n}/seed{seed}.nc",
     params:
-        n_max=ANALYSIS.get("n_max", 32),
-        tolerance=ANALYSIS.get("tolerance", 1e-12),
+        n_max=ANALYSIS["n_max"],
+        tolerance=ANALYSIS["tolerance"],
     log:
         "results/logs/spectrum/{condition}/N{n}/seed{seed}.log",
     benchmark:
@@ -26,11 +26,11 @@ rule ensemble:
     output:
         "results/ensembles/{condition}/N{n}.nc",
     params:
-        nu_window=" ".join(map(str, ANALYSIS.get("nu_window", [0.1, 1.5]))),
-        eta_window=" ".join(map(str, ANALYSIS.get("eta_window", [2.0, 8.0]))),
-        radii=ANALYSIS.get("radii", 16),
-        confidence=ANALYSIS.get("confidence", 0.95),
-        resamples=ANALYSIS.get("resamples", 1000),
+        nu_window=" ".join(map(str, ANALYSIS["nu_window"])),
+        eta_window=" ".join(map(str, ANALYSIS["eta_window"])),
+        radii=ANALYSIS["radii"],
+        confidence=ANALYSIS["confidence"],
+        resamples=ANALYSIS["resamples"],
     log:
         "results/logs/ensemble/{condition}/N{n}.log",
     benchmark:

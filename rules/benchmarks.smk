@@ -7,47 +7,60 @@ import yaml
 with open(os.path.join(workflow.basedir, config["benchmarks_config"])) as handle:
     BENCH = yaml.safe_load(handle)
 BENCH_DIR = "results/benchmarks"
-# step-counted engine settings: rescaled with the timestep so that physical times stay fixed
-STEP_COUNTS = ("compression_steps", "check_interval", "max_relaxation_steps", "max_final_relaxation_steps",
-               "relaxation_steps")
 
 
 def bench_base_engine():
     """The study's engine settings for the benchmark condition (engine.yaml fills the rest)."""
     from engine.params import engine_parameters
 
-    settings = dict(config.get("engine", {}))
+    settings = dict(config["engine"])
     settings.update(BENCH["condition"])
     return engine_parameters(settings).as_dict()
 
 
+def paper_engine(overrides):
+    """config/engine.yaml (the paper's protocol) for the benchmark condition, with ``overrides``;
+    nothing of the study's engine section."""
+    from engine.params import engine_parameters
+
+    defaults = Path(workflow.basedir) / "config" / "engine.yaml"
+    return engine_parameters(BENCH["condition"] | overrides, defaults_file=defaults).as_dict()
+
+
 def timestep_point(dt, checked=True):
-    base = bench_base_engine()
-    scale = base["timestep"] / dt
-    point = {key: max(1, int(round(base[key] * scale))) for key in STEP_COUNTS}
-    point.update(timestep=dt, compression_rate=base["compression_rate"] / scale)
+    """A fixed timestep dt; the schedule is physical (per unit time), so nothing else changes."""
+    point = {"timestep": dt, "adaptive_timestep": False, "max_timestep": max(dt, bench_base_engine()["max_timestep"])}
     if not checked:
         point["steps_per_collision"] = 1e-6
     return point
 
 
 def sweep_points():
-    """{sweep: {point: (engine overrides, seeds)}}; the first point of a sweep is its reference."""
-    seeds, t = BENCH["seeds"], BENCH["timestep"]
+    """{sweep: {point: (engine overrides, seeds, N)}}; the first point of a sweep is its reference."""
+    seeds, t, size = BENCH["seeds"], BENCH["timestep"], BENCH["size"]
     sweeps = {
-        "timestep": {f"dt{dt:.1e}": (timestep_point(dt), seeds) for dt in sorted(t["values"])},
-        "timestep_unchecked": {f"dt{dt:.1e}": (timestep_point(dt, checked=False), t["unchecked_seeds"])
+        "timestep": {f"dt{dt:.1e}": (timestep_point(dt), seeds, size) for dt in sorted(t["values"])},
+        "timestep_unchecked": {f"dt{dt:.1e}": (timestep_point(dt, checked=False), t["unchecked_seeds"], size)
                                for dt in sorted(t["unchecked_values"])},
-        "schedule": {name: (p.get("engine", {}), p.get("seeds", seeds)) for name, p in BENCH["schedule"].items()},
-        "tolerance": {f"tol{tol:.0e}": ({"final_force_tolerance": tol}, seeds)
+        "schedule": {name: (p.get("engine", {}), p.get("seeds", seeds), size) for name, p in BENCH["schedule"].items()},
+        "tolerance": {f"tol{tol:.0e}": ({"final_force_tolerance": tol}, seeds, size)
                       for tol in sorted(BENCH["tolerance"]["values"])},
-        "extreme": {name: (engine, BENCH["extreme"]["seeds"]) for name, engine in BENCH["extreme"]["points"].items()},
+        "extreme": {name: (engine, BENCH["extreme"]["seeds"], size)
+                    for name, engine in BENCH["extreme"]["points"].items()},
     }
+    control = BENCH["timestep_control"]
+    for n in control["sizes"]:
+        fixed = {"adaptive_timestep": False, "timestep": control["fixed_timestep"]}
+        sweeps[f"timestep_control_N{n}"] = {
+            "fixed": (control["engine"] | fixed, control["seeds"], n),
+            "adaptive": (control["engine"] | {"adaptive_timestep": True}, control["seeds"], n),
+        }
     return sweeps
 
 
 SWEEPS = sweep_points()
 SWEEP_X = {  # what each sweep's points stand for on a plot
+    **{sweep: [0, 1] for sweep in SWEEPS if sweep.startswith("timestep_control")},
     "timestep": sorted(BENCH["timestep"]["values"]),
     "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
     "schedule": list(range(len(BENCH["schedule"]))),
@@ -65,7 +78,7 @@ def point_engine(wildcards):
 
 def sweep_records(sweep):
     return [f"{BENCH_DIR}/runs/{sweep}/{point}/seed{seed}.json"
-            for point, (_, seeds) in SWEEPS[sweep].items() for seed in range(1, seeds + 1)]
+            for point, (_, seeds, _) in SWEEPS[sweep].items() for seed in range(1, seeds + 1)]
 
 
 rule bench_run:
@@ -76,9 +89,9 @@ rule bench_run:
         point=r"[A-Za-z0-9_.+-]+",
     params:
         engine=point_engine,
-        n=BENCH["size"],
-        n_max=ANALYSIS.get("n_max", 32),
-        tolerance=ANALYSIS.get("tolerance", 1e-12),
+        n=lambda w: SWEEPS[w.sweep][w.point][2],
+        n_max=ANALYSIS["n_max"],
+        tolerance=ANALYSIS["tolerance"],
     log:
         f"{BENCH_DIR}/logs/runs/{{sweep}}/{{point}}/seed{{seed}}.log",
     conda:
@@ -103,14 +116,49 @@ rule bench_sweep:
         points=lambda w: list(SWEEPS[w.sweep]),
         x=lambda w: SWEEP_X[w.sweep],
         low_k_shells=BENCH["low_k_shells"],
-        nu_window=ANALYSIS.get("nu_window", [0.1, 1.5]),
-        eta_window=ANALYSIS.get("eta_window", [2.0, 8.0]),
-        radii=ANALYSIS.get("radii", 16),
+        nu_window=ANALYSIS["nu_window"],
+        eta_window=ANALYSIS["eta_window"],
+        radii=ANALYSIS["radii"],
         compare=lambda w: w.sweep not in NO_REFERENCE,
     conda:
         STUDY_ENV
     script:
         "../benchmarks/sweep_table.py"
+
+
+rule bench_paper_scale_packing:
+    output:
+        f"{BENCH_DIR}/paper_scale/N{BENCH['paper_scale']['n']}_seed{BENCH['paper_scale']['seed']}.nc",
+    params:
+        engine=json.dumps(paper_engine(BENCH["paper_scale"]["engine"]), sort_keys=True),
+        plugin=PLUGIN_DIGEST,
+        n=BENCH["paper_scale"]["n"],
+        seed=BENCH["paper_scale"]["seed"],
+        ranks=BENCH["paper_scale"]["ranks"],
+        checkpoint=f"{BENCH_DIR}/paper_scale/checkpoint",
+    threads: BENCH["paper_scale"]["ranks"]
+    log:
+        f"{BENCH_DIR}/logs/paper_scale.log",
+    conda:
+        STUDY_ENV
+    shell:
+        "mpiexec -n {params.ranks} python -m engine.simulate --engine-json '{params.engine}' --n-particles {params.n} "
+        "--seed {params.seed} --out {output} --checkpoint-dir {params.checkpoint} >> {log} 2>&1"
+
+
+rule bench_paper_scale:
+    input:
+        packing=rules.bench_paper_scale_packing.output,
+        code="benchmarks/paper_scale.py",
+    output:
+        f"{BENCH_DIR}/paper_scale.csv",
+    params:
+        ranks=BENCH["paper_scale"]["ranks"],
+        goal=BENCH["paper_scale"]["goal_seconds"],
+    conda:
+        STUDY_ENV
+    script:
+        "../benchmarks/paper_scale.py"
 
 
 rule bench_fast_path:
@@ -171,9 +219,9 @@ rule bench_samples:
         counts=BENCH["samples"]["counts"],
         subsets=BENCH["samples"]["subsets"],
         resamples=BENCH["samples"]["resamples"],
-        nu_window=ANALYSIS.get("nu_window", [0.1, 1.5]),
-        eta_window=ANALYSIS.get("eta_window", [2.0, 8.0]),
-        radii=ANALYSIS.get("radii", 16),
+        nu_window=ANALYSIS["nu_window"],
+        eta_window=ANALYSIS["eta_window"],
+        radii=ANALYSIS["radii"],
     conda:
         STUDY_ENV
     script:
@@ -205,6 +253,7 @@ rule benchmarks:
     input:
         sweeps=expand(f"{BENCH_DIR}/{{sweep}}.csv", sweep=SWEEPS),
         fast_path=rules.bench_fast_path.output.table,
+        paper_scale=rules.bench_paper_scale.output,
         throughput=rules.bench_throughput.output,
         large_n=rules.bench_large_n.output,
         samples=expand(f"{BENCH_DIR}/samples_N{{size}}.csv", size=SIZES),

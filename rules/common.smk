@@ -1,6 +1,7 @@
 # Shared helpers: conditions, wildcard constraints, paths.
 
 import json
+from pathlib import Path
 
 # conda environment for --sdm conda (the README's set-up uses .venv instead)
 STUDY_ENV = "../envs/study.yaml"
@@ -8,14 +9,14 @@ STUDY_ENV = "../envs/study.yaml"
 CONDITIONS = {c["name"]: c for c in config["conditions"]}
 SIZES = [int(n) for n in config["sizes"]]
 SEEDS = list(range(1, int(config["samples"]) + 1))
-ANALYSIS = config.get("analysis", {})
-ROLES = config.get("figures", {})
+ANALYSIS = config["analysis"]  # validated: the schema filled every default
+ROLES = config["figures"]
 LARGEST = max(SIZES)
 
 FIGURES = [
     "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal",
     "fig5_pressure_torque", "fig6_variance_frictional", "fig7_variance_frictionless",
-    "fig8_force_chains", "fig9_switch_protocol",
+    "fig8_force_chains", "fig9_switch_protocol", "protocol_trace",
 ]
 
 wildcard_constraints:
@@ -27,8 +28,7 @@ wildcard_constraints:
 
 def role(name):
     """The condition that plays a role of the paper's figures (config `figures:`)."""
-    condition = ROLES.get(name, {"frictional": "frictional_A", "frictional_B": "frictional_B",
-                                 "frictionless": "frictionless", "switch": "switch"}[name])
+    condition = ROLES[name]
     if condition not in CONDITIONS:
         raise ValueError(f"config figures.{name} = {condition!r} is not one of the conditions {sorted(CONDITIONS)}")
     return condition
@@ -46,10 +46,43 @@ def ensemble_path(condition, n):
     return f"results/ensembles/{condition}/N{n}.nc"
 
 
-def engine_settings(wildcards):
-    """Engine overrides of the study plus the condition's mu, model and protocol, as JSON
-    (a params value: changing any of them reruns exactly the packings they affect)."""
-    c = CONDITIONS[wildcards.condition]
-    settings = dict(config.get("engine", {}))
+def condition_engine(condition):
+    """Every engine parameter of a condition: config/engine.yaml, the study's `engine:`
+    overrides, then the condition's mu, model and protocol; validated (a bad key or
+    value stops the workflow here, before any job, naming it)."""
+    from engine.params import ConfigError, engine_parameters
+
+    c = CONDITIONS[condition]
+    settings = dict(config["engine"])
     settings.update(mu=c["mu"], model=c["model"], protocol=c["protocol"])
-    return json.dumps(settings, sort_keys=True)
+    try:  # this workflow's own config/engine.yaml, whichever copy of the engine is installed
+        return engine_parameters(settings, defaults_file=Path(workflow.basedir) / "config" / "engine.yaml").as_dict()
+    except ConfigError as error:
+        raise ValueError(f"config: {error}") from None
+
+
+def check_engine_section():
+    per_condition = sorted(set(config["engine"]) & {"mu", "model", "protocol"})
+    if per_condition:
+        raise ValueError(f"config engine.{per_condition[0]}: set per condition (conditions: mu, model, "
+                         "protocol), not in the engine section")
+
+
+check_engine_section()
+ENGINE = {name: condition_engine(name) for name in CONDITIONS}
+
+
+def plugin_digest():
+    from engine.build_plugin import source_digest
+
+    return source_digest()
+
+
+PLUGIN_DIGEST = plugin_digest()
+
+
+def engine_settings(wildcards):
+    """All engine parameters of the packing's condition, as JSON (a params value: a change
+    of config/engine.yaml, of the study's engine section or of the condition reruns
+    exactly the packings it affects)."""
+    return json.dumps(ENGINE[wildcards.condition], sort_keys=True)

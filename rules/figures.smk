@@ -16,7 +16,7 @@ rule fig1_fields:
         pdf="results/figures/fig1_fields.pdf",
         png=report("results/figures/fig1_fields.png", category="Figures", caption="../docs/report/fig1.rst"),
     params:
-        cutoff=ANALYSIS.get("field_cutoff", 2.0),
+        cutoff=ANALYSIS["field_cutoff"],
     benchmark:
         "results/benchmarks/rules/figures/fig1_fields.tsv"
     conda:
@@ -147,3 +147,19 @@ rule fig9_switch_protocol:
         STUDY_ENV
     script:
         "../scripts/figures/fig9_switch_protocol.py"
+
+
+rule protocol_trace:
+    input:
+        code=figure_code("protocol_trace"),
+        **{name: packing_path(name, LARGEST, 1) for name in CONDITIONS},
+    output:
+        pdf="results/figures/protocol_trace.pdf",
+        png=report("results/figures/protocol_trace.png", category="Figures",
+                   caption="../docs/report/protocol_trace.rst"),
+    benchmark:
+        "results/benchmarks/rules/figures/protocol_trace.tsv"
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/figures/protocol_trace.py"

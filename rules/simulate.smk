@@ -1,17 +1,18 @@
 # Packings: one netCDF file per condition, size and seed (src/engine).
 
 # several MPI ranks for one packing: LAMMPS on MPICH's mpiexec (from the venv)
-MPI_LAUNCH = f"mpiexec -n {config['mpi_ranks']} " if int(config.get("mpi_ranks", 1)) > 1 else ""
+MPI_LAUNCH = f"mpiexec -n {config['mpi_ranks']} " if int(config["mpi_ranks"]) > 1 else ""
 
 rule packing:
     output:
         "results/packings/{condition}/N{n}/seed{seed}.nc",
     params:
         engine=engine_settings,
+        plugin=PLUGIN_DIGEST,  # the contact law's C++ sources: editing them reruns the packings
         checkpoint="results/checkpoints/{condition}/N{n}/seed{seed}",
-    threads: config.get("mpi_ranks", 1)
+    threads: config["mpi_ranks"]
     resources:
-        mpi_ranks=config.get("mpi_ranks", 1),
+        mpi_ranks=config["mpi_ranks"],
         runtime=24 * 60,
         mem_mb=2000,
     log:

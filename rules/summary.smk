@@ -40,7 +40,7 @@ rule claims:
     output:
         report("results/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
     params:
-        confidence=ANALYSIS.get("confidence", 0.95),
+        confidence=ANALYSIS["confidence"],
         roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
     benchmark:
         "results/benchmarks/rules/tables/claims.tsv"

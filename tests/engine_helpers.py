@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from engine.contact_law import LawParameters, find_overlapping_pairs
-from engine.lammps_system import DiskState, StabilityChecks, create_system
+from engine.lammps_system import create_system
 from engine.runtime import start_lammps
+from engine.state import DiskState, StabilityChecks
 
 # Loose checks: the tests build strongly overlapping configurations on purpose.
 TEST_CHECKS = StabilityChecks(steps_per_collision=1.0, max_overlap=0.9, check_every=1)
@@ -38,7 +39,7 @@ def random_overlapping_state(seed: int, rows: int = 8, spacing: float = 0.82, no
         value = rng.uniform(-history_scale, history_scale)
         for a, b in ((i, j), (j, i)):
             state.partners[a, fill[a]] = b + 1
-            state.shear[a, fill[a]] = value
+            state.tangential_displacement[a, fill[a]] = value
             fill[a] += 1
     return state
 

@@ -24,7 +24,7 @@ def main(out: str, steps: int = 200) -> None:
     force, torque = read_forces(lmp)
     if int(lmp.extract_setting("world_rank")) == 0:
         np.savez(out, force=force, torque=torque, positions=after.positions, partners=after.partners,
-                 shear=after.shear, nprocs=int(lmp.extract_setting("world_size")))
+                 shear=after.tangential_displacement, nprocs=int(lmp.extract_setting("world_size")))
     lmp.close()
 
 

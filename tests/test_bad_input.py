@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from engine.lammps_system import DiskState
 from engine.params import ConfigError, engine_parameters
 from engine.simulate import main, make_packing, parameters_from_args
+from engine.state import DiskState
 
 FAST = Path(__file__).with_name("fast_engine.yaml")
 
@@ -37,6 +37,9 @@ def assert_no_output(folder: Path) -> None:
     ("protocol=slow", "engine.protocol = 'slow'"),
     ("stiffness=3", "engine.stiffness: unknown engine parameter"),
     ("kn=abc", "engine.kn = 'abc': expected a number"),
+    ("adaptive_timestep=1", "engine.adaptive_timestep = 1: expected true or false"),
+    ("compression_rate=5e-8", "engine.compression_rate is no longer a parameter: use strain_rate [1/time]"),
+    ("stage_strain=2", "engine.stage_strain = 2.0: must be < 1"),
 ])
 def test_bad_parameters_are_refused_before_running(tmp_path, capsys, setting, message):
     status, err, out = run_cli(tmp_path, capsys, setting)
@@ -51,7 +54,7 @@ def test_parameter_errors_name_the_key():
 
 
 def test_too_large_timestep_stops_the_run_with_a_safe_value(tmp_path, capsys):
-    status, err, out = run_cli(tmp_path, capsys, "timestep=0.01")
+    status, err, out = run_cli(tmp_path, capsys, "adaptive_timestep=false", "timestep=0.01")
     assert status == 1
     assert "timestep too large" in err and "dt must be <=" in err
     assert_no_output(tmp_path)
@@ -59,7 +62,7 @@ def test_too_large_timestep_stops_the_run_with_a_safe_value(tmp_path, capsys):
 
 def test_a_run_that_blows_up_is_stopped(tmp_path, capsys):
     # the timestep check switched off (steps_per_collision tiny): the dynamics explode
-    status, err, out = run_cli(tmp_path, capsys, "timestep=0.05", "steps_per_collision=1e-6")
+    status, err, out = run_cli(tmp_path, capsys, "adaptive_timestep=false", "timestep=0.05", "steps_per_collision=1e-6")
     assert status == 1
     assert any(cause in err for cause in ("runaway overlap", "non-finite contact force", "Lost atoms"))
     assert "the run blew up at dt = 0.05" in err and "the timestep check was off" in err
@@ -69,7 +72,8 @@ def test_a_run_that_blows_up_is_stopped(tmp_path, capsys):
 def test_a_blown_up_run_names_a_safe_timestep(tmp_path, capsys):
     # checked every 10 steps, the run passes checks with contacts before it blows up; the
     # safe timestep quoted is the collision time then over 20 steps (engine.yaml's default)
-    status, err, out = run_cli(tmp_path, capsys, "timestep=0.004", "steps_per_collision=1e-6", "check_every=10")
+    status, err, out = run_cli(tmp_path, capsys, "adaptive_timestep=false", "timestep=0.004", "steps_per_collision=1e-6",
+                                "check_every=10")
     assert status == 1
     match = re.search(r"collision time was ([0-9.e+-]+), so a safe timestep is dt <= ([0-9.e+-]+) \(20 steps", err)
     assert match, err

@@ -62,14 +62,15 @@ def test_restart_file_continues_identically(tmp_path):
     lmp = start_lammps()
     restore_system(lmp, restart, contact_law, TEST_CHECKS, 1e-5)
     before = read_state(lmp)
-    assert np.any(before.shear != 0)  # the histories came back from the restart file
+    assert np.any(before.tangential_displacement != 0)  # the histories came back from the restart file
     lmp.command("run 150")
     resumed = read_state(lmp), read_forces(lmp)
     lmp.close()
 
     pairs = find_overlapping_pairs(straight[0].positions, straight[0].radii, straight[0].box)
     assert np.allclose(resumed[0].positions, straight[0].positions, rtol=0, atol=1e-13)
-    assert np.max(np.abs(resumed[0].pair_shear(pairs) - straight[0].pair_shear(pairs))) < 1e-14
+    history = [run[0].pair_tangential_displacement(pairs) for run in (resumed, straight)]
+    assert np.max(np.abs(history[0] - history[1])) < 1e-14
     assert np.max(np.abs(resumed[1][0] - straight[1][0])) < 1e-11 * np.max(np.abs(straight[1][0]))
     assert np.max(np.abs(resumed[1][1] - straight[1][1])) < 1e-11 * np.max(np.abs(straight[1][1]))
 
@@ -124,4 +125,5 @@ def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
     (f_default, s_default), (f_rebuilt, s_rebuilt) = run(False), run(True)
     assert np.max(np.abs(f_default - f_rebuilt)) < 1e-11 * np.max(np.abs(f_default))
     pairs = find_overlapping_pairs(s_default.positions, s_default.radii, s_default.box)
-    assert np.max(np.abs(s_default.pair_shear(pairs) - s_rebuilt.pair_shear(pairs))) < 1e-13
+    history = [state.pair_tangential_displacement(pairs) for state in (s_default, s_rebuilt)]
+    assert np.max(np.abs(history[0] - history[1])) < 1e-13

@@ -30,7 +30,7 @@ def test_setup_forces_match_reference(model, mu, cap):
     pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
     assert len(pairs) > 20
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
-                                 state.box, state.pair_shear(pairs), contact_law)
+                                 state.box, state.pair_tangential_displacement(pairs), contact_law)
     if mu > 0:
         assert contacts.sliding.any() and not contacts.sliding.all()
     ref_force, ref_torque = net_force_and_torque(contacts, state.n_particles)
@@ -61,14 +61,15 @@ def test_one_step_history_update_matches_reference(model, mu):
     pairs = find_overlapping_pairs(after.positions, after.radii, after.box)
     assert np.array_equal(pairs, pairs_before)  # no contact made or lost in one step
     contacts = evaluate_contacts(pairs, after.positions, v_half, w_half, after.radii, after.box,
-                                 state.pair_shear(pairs), contact_law, dt=dt, update_history=True)
+                                 state.pair_tangential_displacement(pairs), contact_law, dt=dt, update_history=True)
     ref_force, ref_torque = net_force_and_torque(contacts, after.n_particles)
     assert relative_error(force, ref_force) < 1e-10
     if mu > 0:
         assert relative_error(torque, ref_torque) < 1e-10
-        stored = after.pair_shear(pairs)
-        assert np.max(np.abs(stored - contacts.shear)) < 1e-10 * np.max(np.abs(contacts.shear))
+        stored = after.pair_tangential_displacement(pairs)
+        expected = contacts.tangential_displacement
+        assert np.max(np.abs(stored - expected)) < 1e-10 * np.max(np.abs(expected))
         # both grains of a contact keep the same history (to round-off: a contact across
         # the periodic boundary is evaluated from two images)
-        mirrored = after.pair_shear(pairs[:, ::-1])
+        mirrored = after.pair_tangential_displacement(pairs[:, ::-1])
         assert np.max(np.abs(mirrored - stored)) < 1e-14 * np.max(np.abs(stored))

@@ -15,10 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.lammps_system import DiskState, create_system, read_forces, read_state
+from engine.lammps_system import create_system, read_forces, read_state
 from engine.packing_io import read_packing
 from engine.runtime import start_lammps
 from engine.simulate import make_packing, parameters_from_args
+from engine.state import DiskState
 from engine_helpers import TEST_CHECKS, lammps_with, law
 
 STEPS, EVERY, DT = 1000, 250, 1e-4
@@ -27,7 +28,9 @@ FAST = Path(__file__).with_name("fast_engine.yaml")
 
 def shaken_packing(tmp_path) -> DiskState:
     out = tmp_path / "packing.nc"
-    make_packing(parameters_from_args(FAST, ["mu=0.5"]), 64, 4, out, verbose=False)
+    # seed 1: with seed 4 one contact sits at the Coulomb threshold, where the two codes'
+    # roundings of |F_t| > mu F_n part ways (relative force differences 2e-8, not 1e-10)
+    make_packing(parameters_from_args(FAST, ["mu=0.5"]), 64, 1, out, verbose=False)
     ds = read_packing(out)
     rng = np.random.default_rng(0)
     n = ds.sizes["particle"]

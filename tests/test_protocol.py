@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from engine.contact_law import find_overlapping_pairs
-from engine.packing_io import read_packing
+from engine.packing_io import read_packing, read_trace
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
 
@@ -21,10 +21,12 @@ REQUIRED_VARIABLES = {
     "contact_i": ("contact",), "contact_j": ("contact",), "branch": ("contact", "xy"),
     "force": ("contact", "xy"), "overlap": ("contact",), "tangential_displacement": ("contact",),
 }
+TRACE_COLUMNS = ["cycle", "kind", "strain", "log_strain", "packing_fraction", "pressure", "contacts", "sliding",
+                 "max_speed", "mu", "md_steps", "timestep", "residual"]
 REQUIRED_ATTRIBUTES = [
     "box_length_x", "box_length_y", "mu", "model", "protocol", "seed", "kn", "kt", "gamma_n", "gamma_t",
     "timestep", "target_pressure", "pressure", "packing_fraction", "max_force_residual",
-    "max_torque_residual", "lammps_version", "software_version",
+    "max_torque_residual", "lammps_version", "software_version", "jamming_packing_fraction", "max_relaxed_pressure",
 ]
 
 
@@ -50,6 +52,9 @@ def test_file_has_the_documented_layout(made):
         assert ds[name].dims == dims, name
         assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
     assert list(ds["xy"].values) == ["x", "y"]
+    for column in TRACE_COLUMNS:
+        assert ds[f"trace_{column}"].dims == ("stage",), column
+        assert ds[f"trace_{column}"].attrs["long_name"], column
     for name in REQUIRED_ATTRIBUTES:
         assert name in ds.attrs, name
     assert ds.sizes["particle"] == N
@@ -119,3 +124,100 @@ def test_same_seed_gives_the_same_packing_bitwise(tmp_path_factory, made):
                        f"protocol={ds.attrs['protocol']}")
     for name in ("position", "force", "tangential_displacement"):
         assert np.array_equal(ds[name].values, again[name].values), name
+
+
+def accepted_stages(ds) -> list:
+    """The trace without the stages a rollback undid (a compress and its relax)."""
+    rows = read_trace(ds)
+    kept: list = []
+    for row in rows:
+        if row.kind == "rollback":
+            while kept and kept[-1].kind in ("relax", "compress"):
+                undone = kept.pop()
+                if undone.kind == "compress":
+                    break
+            continue
+        kept.append(row)
+    return kept
+
+
+def test_the_protocol_only_compresses(made):
+    """The cell is never expanded: along the kept stages the log strain only grows, every
+    compression strains by > 0, and no kept relaxed jammed state lies above the target
+    window before the final one; a rollback returns exactly to the state before its stage."""
+    params, ds = made
+    rows = read_trace(ds)
+    kept = accepted_stages(ds)
+    strains = [row.log_strain for row in kept]
+    assert all(b >= a for a, b in zip(strains, strains[1:], strict=False))
+    assert all(row.strain > 0 for row in rows if row.kind == "compress")
+    upper = params.target_pressure * (1 + params.pressure_tolerance)
+    jammed = [row for row in kept if row.kind == "relax" and row.pressure > params.jamming_pressure]
+    assert jammed and all(row.pressure <= upper for row in jammed)
+    assert ds.attrs["max_relaxed_pressure"] <= upper
+    assert ds.attrs["jamming_packing_fraction"] == pytest.approx(jammed[0].packing_fraction)
+    assert rows[-1].kind == "final" and rows[-1].pressure == pytest.approx(ds.attrs["pressure"], rel=1e-3)
+    for i, row in enumerate(rows):
+        if row.kind == "rollback":
+            before = [r for r in rows[:i] if r.kind == "compress"][-1]
+            assert row.log_strain == pytest.approx(before.log_strain - before.strain, abs=1e-12)
+    assert sum(row.md_steps for row in rows) == ds.attrs["md_steps"]
+
+
+def test_friction_switch_restores_mu_below_the_target_then_compresses(made):
+    params, ds = made
+    rows = accepted_stages(ds)
+    switches = [i for i, row in enumerate(rows) if row.kind == "switch"]
+    if ds.attrs["protocol"] != "friction_switch":
+        assert not switches and all(row.mu == ds.attrs["mu"] for row in rows)
+        return
+    (at,) = switches
+    assert all(row.mu == 0 for row in rows[:at]) and all(row.mu == ds.attrs["mu"] for row in rows[at:])
+    assert rows[at].pressure <= params.switch_pressure < params.target_pressure * (1 - params.pressure_tolerance)
+    assert rows[at].pressure > params.jamming_pressure  # jammed, frictionless
+    assert any(row.kind == "compress" for row in rows[at:])  # compressed on with friction
+    assert ds.attrs["switch_packing_fraction"] == pytest.approx(rows[at].packing_fraction)
+
+
+def test_a_rollback_restores_the_state_before_the_stage_bitwise():
+    """Snapshot, compress and run (atoms move, wrap, change ranks' order), restore: every
+    position, velocity, spin, history and the cell come back bit for bit."""
+    from engine.lammps_system import deform_and_run, read_state, restore_snapshot, take_snapshot
+    from engine_helpers import lammps_with, law, random_overlapping_state
+
+    lmp = lammps_with(random_overlapping_state(5), law("B", mu=0.5), timestep=1e-5)
+    lmp.command("run 20")
+    before, snapshot = read_state(lmp), take_snapshot(lmp)
+    deform_and_run(lmp, 0.97, 300)
+    moved = read_state(lmp)
+    assert not np.array_equal(moved.positions, before.positions) and moved.box != before.box
+    restore_snapshot(lmp, snapshot)
+    after, again = read_state(lmp), take_snapshot(lmp)
+    lmp.close()
+    assert after.box == before.box
+    for name in ("positions", "velocities", "omegas", "partners", "tangential_displacement"):
+        assert np.array_equal(getattr(after, name), getattr(before, name)), name
+    for name in ("positions", "images", "velocities", "omegas", "partners", "tangential_displacement"):
+        assert np.array_equal(getattr(again, name), getattr(snapshot, name)), name
+    assert again.box_low == snapshot.box_low and again.box_high == snapshot.box_high
+
+
+def test_a_checkpoint_keeps_the_state_before_the_last_stage(tmp_path):
+    """A resumed run can still undo its last stage: the snapshot comes back bit for bit."""
+    from engine.checkpoint import Checkpoint, CheckpointError
+    from engine.lammps_system import take_snapshot
+    from engine_helpers import lammps_with, law, random_overlapping_state
+
+    lmp = lammps_with(random_overlapping_state(7), law("A"), timestep=1e-5)
+    lmp.command("run 10")
+    snapshot = take_snapshot(lmp)
+    checkpoint = Checkpoint(tmp_path / "ckpt", "abc", rank=0)
+    checkpoint.write(lmp, {"cycle": 3}, (snapshot, {"cycle": 2}))
+    lmp.close()
+    progress, (loaded, saved) = checkpoint.load()
+    assert progress == {"cycle": 3} and saved == {"cycle": 2}
+    for name in ("positions", "images", "velocities", "omegas", "partners", "tangential_displacement"):
+        assert np.array_equal(getattr(loaded, name), getattr(snapshot, name)), name
+    assert loaded.box_low == snapshot.box_low and loaded.box_high == snapshot.box_high
+    with pytest.raises(CheckpointError, match="written for other parameters"):
+        Checkpoint(tmp_path / "ckpt", "other", rank=0).load()

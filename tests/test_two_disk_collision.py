@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.lammps_system import DiskState
+from engine.state import DiskState
 from engine_helpers import lammps_with, law
 
 SPEED = 0.5  # relative approach speed; the Hertz collision lasts ~0.0115 time units

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -20,7 +21,8 @@ OUTPUTS = [
     "results/summary/provenance.md",
     *[f"results/figures/{name}.{ext}" for name in (
         "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
-        "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol")
+        "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol",
+        "protocol_trace")
       for ext in ("pdf", "png")],
 ]
 
@@ -55,8 +57,56 @@ def test_dag_of_every_shipped_config_builds(project, config):
 def test_dag_of_the_benchmark_target_builds(project):
     result = snakemake(project, "-n", "benchmarks")
     for rule in ("bench_run", "bench_sweep", "bench_fast_path", "bench_throughput", "bench_large_n", "bench_samples",
-                 "bench_study_rules", "packing"):
+                 "bench_study_rules", "bench_paper_scale_packing", "packing"):
         assert rule in result.stdout, rule
+
+
+def packing_engine(result: subprocess.CompletedProcess) -> dict:
+    """The engine parameters of the first packing command of a dry run (-p)."""
+    import json
+    import re
+
+    match = re.search(r"--engine-json '([^']*)'", result.stdout)
+    assert match, result.stdout[-2000:]
+    return json.loads(match.group(1))
+
+
+def test_a_configfile_is_a_complete_overlay_of_engine_yaml(project):
+    """--configfile config/paper.yaml: the packing commands carry the paper's schedule from
+    config/engine.yaml, overridden only by paper.yaml's engine section; nothing of
+    config/config.yaml (the default study) leaks in."""
+    import yaml
+
+    defaults = yaml.safe_load((project / "config" / "engine.yaml").read_text())
+    result = snakemake(project, "-n", "-p", "results/packings/frictional_A/N16000/seed1.nc",
+                       "--configfile", "config/paper.yaml")
+    engine = packing_engine(result)
+    assert engine["relaxation"] == "fixed"  # paper.yaml
+    for key in ("strain_rate", "stage_strain", "relaxation_time", "global_damping", "initial_packing_fraction",
+                "rest_speed_fraction", "check_interval", "max_relaxation_time", "relaxed_force_tolerance"):
+        assert engine[key] == pytest.approx(float(defaults[key])), key
+    assert engine["strain_rate"] == pytest.approx(5e-4) and engine["stage_strain"] == pytest.approx(5e-3)
+    assert engine["relaxation_time"] == pytest.approx(50.0) and engine["initial_packing_fraction"] == 0.3
+    assert engine["mu"] == 1.0 and engine["model"] == "A" and engine["protocol"] == "standard"
+
+
+@pytest.mark.parametrize("engine,message", [
+    ("{mu: 0.5}", "engine.mu: set per condition"),
+    ("{protocol: standard}", "engine.protocol: set per condition"),
+    ("{strain_rate: fast}", "engine.strain_rate = 'fast': expected a number"),
+    ("{compression_steps: 100}", "engine.compression_steps is no longer a parameter"),
+    ("{stiffness: 3}", "engine.stiffness: unknown engine parameter"),
+])
+def test_bad_engine_section_fails_before_any_job(project, engine, message):
+    import yaml
+
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["engine"] = yaml.safe_load(engine)
+    (project / "bad_engine.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "--configfile", "bad_engine.yaml", check=False)
+    assert result.returncode != 0
+    assert message in result.stdout + result.stderr
+    assert not (project / "results").exists()
 
 
 def test_slurm_profile_is_accepted(project):
@@ -104,6 +154,17 @@ def test_ci_study_end_to_end(project):
     # the report
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
     assert (project / "results" / "report.html").stat().st_size > 10000
+    # an edit of config/engine.yaml reruns every packing (and only what follows from them)
+    engine_yaml = project / "config" / "engine.yaml"
+    original = engine_yaml.read_text()
+    engine_yaml.write_text(original.replace("target_pressure: 10.0", "target_pressure: 20.0"))
+    try:
+        edited = snakemake(project, "-n", "--configfile", "config/ci.yaml")
+    finally:
+        engine_yaml.write_text(original)
+    assert re.search(r"^packing +12$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
+    restored = snakemake(project, "-n", "--configfile", "config/ci.yaml").stdout
+    assert not re.search(r"^packing +\d+$", restored, re.MULTILINE)  # restored: the packings stand
 
 
 def test_tiny_benchmark_target_end_to_end(project):
@@ -113,7 +174,14 @@ def test_tiny_benchmark_target_end_to_end(project):
     bench = project / "results" / "benchmarks"
     tables = {path.stem: read_table(path) for path in bench.glob("*.csv")}
     assert set(tables) == {"timestep", "timestep_unchecked", "schedule", "tolerance", "spectrum_fast_path",
-                           "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules", "extreme"}
+                           "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules", "extreme",
+                           "timestep_control_N32", "paper_scale"}
+    (paper,) = tables["paper_scale"]
+    assert int(paper["n_particles"]) == 64 and int(paper["ranks"]) == 2 and float(paper["wall_s"]) > 0
+    assert float(paper["max_force_residual"]) <= 1e-8 and float(paper["phi_J"]) > 0.5
+    fixed, adaptive = tables["timestep_control_N32"]
+    assert int(adaptive["ok"]) == int(adaptive["runs"]) == 2 and fixed["pairing"] == "paired"
+    assert "phi_J" in adaptive and float(adaptive["phi_J"]) > 0
     for sweep in ("timestep", "schedule", "tolerance"):
         assert (bench / f"{sweep}.pdf").stat().st_size > 0
         reference = tables[sweep][0]
@@ -127,7 +195,7 @@ def test_tiny_benchmark_target_end_to_end(project):
     assert float(stock["ratio_to_stock"]) == 1.0 and float(plugin_a["atom_steps_per_second"]) > 0
     rules = {row["rule"]: row for row in tables["study_rules"]}
     assert int(rules["packing"]["jobs"]) == 12 and float(rules["packing"]["wall_total_s"]) > 0
-    assert int(rules["figures"]["jobs"]) == 9 and int(rules["tables"]["jobs"]) == 4
+    assert int(rules["figures"]["jobs"]) == 10 and int(rules["tables"]["jobs"]) == 4
     summary = (bench / "summary.md").read_text()
     assert "## Timestep" in summary and "gran/hertz/history" in summary
 

@@ -65,6 +65,15 @@ def mpi_compiler() -> Path:
     return Path(found)
 
 
+def source_digest() -> str:
+    """Hash of the plugin's C++ sources: a workflow parameter of every packing, so that
+    editing the contact law reruns the packings it made."""
+    digest = hashlib.sha256()
+    for name in PLUGIN_SOURCES + PLUGIN_HEADERS:
+        digest.update((SOURCE_DIR / name).read_bytes())
+    return digest.hexdigest()[:16]
+
+
 def _fingerprint(compiler: Path, version_number: int) -> str:
     digest = hashlib.sha256()
     for name in PLUGIN_SOURCES + PLUGIN_HEADERS:

@@ -49,7 +49,7 @@ class Contacts:
     overlap: np.ndarray  # (nc,) Delta^(n) = D_ij - |r_ij|
     normal_force: np.ndarray  # (nc,) F_n along n_ij (elastic + damping)
     tangential_force: np.ndarray  # (nc,) F_t along t_ij
-    shear: np.ndarray  # (nc,) Delta^(t) after the update (and slip rescaling)
+    tangential_displacement: np.ndarray  # (nc,) Delta^(t) after the update (and slip rescaling)
     sliding: np.ndarray  # (nc,) bool, |F_t| at the Coulomb limit
 
     @property
@@ -100,12 +100,12 @@ def evaluate_contacts(
     omegas: np.ndarray,
     radii: np.ndarray,
     box: tuple[float, float],
-    shear: np.ndarray,
+    tangential_displacement: np.ndarray,
     law: LawParameters,
     dt: float = 0.0,
     update_history: bool = False,
 ) -> Contacts:
-    """Forces of the contacts ``pairs`` (nc, 2) with stored histories ``shear`` (nc,).
+    """Forces of the contacts ``pairs`` (nc, 2) with stored histories ``tangential_displacement`` (nc,).
 
     With ``update_history`` the history is first advanced by one step ``dt`` of
     Eq. (rotation), as the plugin does inside a time step; without it the forces are
@@ -132,7 +132,7 @@ def evaluate_contacts(
     fn = fn_elastic - 0.5 * gn * vn
     cap = law.mu * np.maximum(fn if law.cap == "total" else fn_elastic, 0.0)
 
-    s = np.array(shear, dtype=float, copy=True)
+    s = np.array(tangential_displacement, dtype=float, copy=True)
     if update_history:
         s = s + vt * dt
     damping = -0.5 * gt * vt
@@ -155,7 +155,7 @@ def evaluate_contacts(
     else:
         raise ValueError(f"unknown contact model {law.model!r} (expected 'A' or 'B')")
     return Contacts(i=i, j=j, branch=branch, overlap=overlap, normal_force=fn,
-                    tangential_force=ft, shear=s, sliding=sliding)
+                    tangential_force=ft, tangential_displacement=s, sliding=sliding)
 
 
 def net_force_and_torque(contacts: Contacts, n_particles: int) -> tuple[np.ndarray, np.ndarray]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .lammps_system import DiskState
+from .state import DiskState
 
 MAX_TRIES_PER_DISK = 10000
 

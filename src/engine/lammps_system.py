@@ -1,77 +1,55 @@
-"""Build a 2D periodic disk system in LAMMPS and read its state back.
+"""Every LAMMPS command of the engine: build a 2D periodic disk system, run it, deform
+its cell, and read its state back.
 
 Particles are LAMMPS atoms with tag = index + 1; every array here is ordered by
 particle index, gathered over all MPI ranks.  One atom type per distinct radius
-(types only carry the radius; all disks have mass 1).
+(types only carry the radius; all disks have mass 1).  Units: the study's
+(``config/engine.yaml``).
 """
 
 from __future__ import annotations
 
 import ctypes
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from .contact_law import LawParameters
+from .plugin_abi import (
+    BLOW_UP_CAUSES,
+    COLLISION_TIME_VARIABLE,
+    HISTORY_FIX,
+    MAXCONTACT,
+    PAIR_STYLE,
+    PARTNER_ARRAY,
+    TANGENTIAL_ARRAY,
+    TIMESTEP_REFUSAL,
+)
+from .state import DiskState, Snapshot, StabilityChecks
 
-HISTORY_FIX = "HM2D_HISTORY"  # the fix ID the plugin looks for (pair_hertz_mindlin_2d.cpp)
-MAXCONTACT = 16  # PairHertzMindlin2D::MAXCONTACT
-# internal variable where the plugin stores the Hertz collision time at each stability check passed
-COLLISION_TIME_VARIABLE = "hm2d_collision_time"
-# what LAMMPS or the plugin says when the dynamics blew up (too large a timestep)
-BLOW_UP_CAUSES = ("Lost atoms", "runaway overlap", "non-finite contact force")
-
-
-@dataclass(frozen=True)
-class StabilityChecks:
-    """Run-time checks done by the plugin (config ``engine.stability``)."""
-
-    steps_per_collision: float  # minimum MD steps per Hertz collision at the current overlaps
-    max_overlap: float  # largest overlap / smaller radius before the run is declared blown up
-    check_every: int  # MD steps between the (MPI-reduced) checks
+_HISTORY_FIX_COMMAND = (f"fix {HISTORY_FIX} all property/atom d2_{PARTNER_ARRAY} {MAXCONTACT} "
+                        f"d2_{TANGENTIAL_ARRAY} {MAXCONTACT} ghost no")
 
 
 @dataclass
-class DiskState:
-    """Positions, velocities and contact histories of N disks in a periodic box."""
+class Monitor:
+    """What the protocol checks, read from LAMMPS's thermo output at the end of a run."""
 
-    positions: np.ndarray  # (N, 2)
-    radii: np.ndarray  # (N,)
-    box: tuple[float, float]  # (L_x, L_y), cell [0, L_x) x [0, L_y)
-    velocities: np.ndarray = field(default=None)  # (N, 2)
-    omegas: np.ndarray = field(default=None)  # (N,)
-    partners: np.ndarray = field(default=None)  # (N, MAXCONTACT) partner tags, 0 = empty
-    shear: np.ndarray = field(default=None)  # (N, MAXCONTACT) Delta^(t) of each partner
-
-    def __post_init__(self) -> None:
-        n = len(self.radii)
-        if self.velocities is None:
-            self.velocities = np.zeros((n, 2))
-        if self.omegas is None:
-            self.omegas = np.zeros(n)
-        if self.partners is None:
-            self.partners = np.zeros((n, MAXCONTACT))
-        if self.shear is None:
-            self.shear = np.zeros((n, MAXCONTACT))
-
-    @property
-    def n_particles(self) -> int:
-        return len(self.radii)
-
-    def pair_shear(self, pairs: np.ndarray) -> np.ndarray:
-        """Delta^(t) stored for each pair (i, j) of ``pairs`` (0 where none is stored)."""
-        out = np.zeros(len(pairs))
-        for c, (i, j) in enumerate(pairs):
-            hit = np.nonzero(self.partners[i] == j + 1)[0]
-            if hit.size:
-                out[c] = self.shear[i, hit[0]]
-        return out
+    step: int
+    pressure: float  # virial pressure [force/length]
+    contacts: float
+    sliding: float
+    max_force: float  # max_i |F_i| [force]
+    max_torque: float  # max_i |tau_i| [force length]
+    max_speed: float  # max_i max(|v_i|, |w_i| R_i) [length/time]
+    area: float  # cell area [length^2]
+    collision_time: float  # Hertz collision time at the last stability check of the run (0: no contact)
 
 
 def pair_style_command(law: LawParameters, checks: StabilityChecks) -> str:
     """The ``pair_style hertz/mindlin/2d`` command for these parameters."""
     return (
-        f"pair_style hertz/mindlin/2d kn {float(law.kn)!r} kt {float(law.kt)!r} gamma_n {float(law.gamma_n)!r} "
+        f"pair_style {PAIR_STYLE} kn {float(law.kn)!r} kt {float(law.kt)!r} gamma_n {float(law.gamma_n)!r} "
         f"gamma_t {float(law.gamma_t)!r} mu {float(law.mu)!r} model {law.model} cap {law.cap} "
         f"steps_per_collision {float(checks.steps_per_collision)!r} max_overlap {float(checks.max_overlap)!r} "
         f"check_every {int(checks.check_every)}"
@@ -81,6 +59,11 @@ def pair_style_command(law: LawParameters, checks: StabilityChecks) -> str:
 def _double_array(values: np.ndarray):
     flat = np.ascontiguousarray(values, dtype=float).ravel()
     return (ctypes.c_double * flat.size)(*flat)
+
+
+def _int_array(values: np.ndarray):
+    flat = np.ascontiguousarray(values, dtype=np.int32).ravel()
+    return (ctypes.c_int * flat.size)(*flat)
 
 
 def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityChecks, timestep: float,
@@ -100,7 +83,7 @@ def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityCh
         "comm_modify vel yes",  # the history needs the velocities of ghost grains
         f"region cell block 0 {float(lx)!r} 0 {float(ly)!r} -0.5 0.5",
         f"create_box {len(radii_types)} cell",
-        f"fix {HISTORY_FIX} all property/atom d2_hm2d_partner {MAXCONTACT} d2_hm2d_shear {MAXCONTACT} ghost no",
+        _HISTORY_FIX_COMMAND,
     ):
         lmp.command(command)
     positions = np.zeros((n, 3))
@@ -123,10 +106,81 @@ def define_dynamics(lmp, law: LawParameters, checks: StabilityChecks, timestep: 
     # nve/sphere with 'disc': moment of inertia m R^2 / 2; nve alone freezes rotation
     lmp.command("fix integrate all nve/sphere disc" if integrate_rotation else "fix integrate all nve")
     lmp.command("fix planar all enforce2d")
-    lmp.command(f"timestep {float(timestep)!r}")
-    lmp.command("compute contacts all pair hertz/mindlin/2d")
+    set_timestep(lmp, timestep)
+    lmp.command(f"compute contacts all pair {PAIR_STYLE}")
     lmp.command("compute virial_pressure all pressure NULL virial")
     lmp.command(f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
+
+
+def set_contact_law(lmp, law: LawParameters, checks: StabilityChecks) -> None:
+    """Change the contact law's settings (the friction switch); the history is kept."""
+    lmp.command(pair_style_command(law, checks))
+
+
+def set_timestep(lmp, timestep: float) -> None:
+    lmp.command(f"timestep {float(timestep)!r}")
+
+
+def define_monitors(lmp, damping: float, spin_damping: float) -> None:
+    """The added damping of the paper and the reductions :func:`read_monitor` reads.
+
+    ``damping`` [mass/time]: drag -gamma v on velocities; ``spin_damping``: drag on spins
+    (LAMMPS ``fix viscous/sphere``)."""
+    for command in (
+        "variable hm_f atom sqrt(fx*fx+fy*fy)",
+        "compute hm_spin all property/atom tqz omegaz",
+        "variable hm_t atom abs(c_hm_spin[1])",
+        "variable hm_vt atom sqrt(vx*vx+vy*vy)",
+        "variable hm_vr atom abs(c_hm_spin[2])*radius",
+        "variable hm_v atom 0.5*(v_hm_vt+v_hm_vr+abs(v_hm_vt-v_hm_vr))",  # max of the two
+        "compute hm_max all reduce max v_hm_f v_hm_t v_hm_v",
+        "thermo_style custom step c_virial_pressure c_contacts[1] c_contacts[2] "
+        "c_hm_max[1] c_hm_max[2] c_hm_max[3] vol",
+        "thermo_modify norm no lost error",
+        "thermo 1000000000",  # thermo output at the end of each run only: the driver reads it then
+        f"fix hm_drag all viscous {float(damping)!r}",
+        f"fix hm_spin_drag all viscous/sphere {float(spin_damping)!r}",
+    ):
+        lmp.command(command)
+
+
+def run(lmp, steps: int) -> None:
+    """``steps`` MD steps; the collision time of this run's checks is read by :func:`read_monitor`."""
+    lmp.command(f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
+    lmp.command(f"run {int(steps)}")
+
+
+def deform_and_run(lmp, factor: float, steps: int) -> None:
+    """Scale both cell sides by ``factor`` uniformly over ``steps`` MD steps (positions
+    remapped affinely), then remove the deformation."""
+    lmp.command(f"fix hm_deform all deform 1 x scale {float(factor)!r} y scale {float(factor)!r} remap x")
+    run(lmp, steps)
+    lmp.command("unfix hm_deform")
+
+
+def read_monitor(lmp) -> Monitor:
+    thermo = lmp.last_thermo()
+    return Monitor(step=int(thermo["Step"]), pressure=float(thermo["c_virial_pressure"]),
+                   contacts=float(thermo["c_contacts[1]"]), sliding=float(thermo["c_contacts[2]"]),
+                   max_force=float(thermo["c_hm_max[1]"]), max_torque=float(thermo["c_hm_max[2]"]),
+                   max_speed=float(thermo["c_hm_max[3]"]), area=float(thermo["Volume"]),
+                   collision_time=float(lmp.extract_variable(COLLISION_TIME_VARIABLE)))
+
+
+def refresh(lmp) -> None:
+    """Evaluate forces and monitors of the current state without moving it."""
+    lmp.command("run 0")
+
+
+def stop_motion(lmp) -> None:
+    """Zero velocities and spins, then evaluate the forces of the static state."""
+    lmp.command("velocity all set 0.0 0.0 0.0")
+    lmp.command("set group all omega 0.0 0.0 0.0")
+    refresh(lmp)
+
+
+def write_restart(lmp, path) -> None:
+    lmp.command(f"write_restart {path}")
 
 
 class BlowUpError(RuntimeError):
@@ -135,7 +189,7 @@ class BlowUpError(RuntimeError):
 
 def is_timestep_failure(error: Exception) -> bool:
     """A blow-up or the plugin's timestep refusal: resuming the run would fail again."""
-    return isinstance(error, BlowUpError) or "timestep too large" in str(error)
+    return isinstance(error, BlowUpError) or TIMESTEP_REFUSAL in str(error)
 
 
 def explain_blow_up(error: Exception, lmp, timestep: float, steps_per_collision: float,
@@ -170,7 +224,7 @@ def restore_system(lmp, restart_file, law: LawParameters, checks: StabilityCheck
     The contact histories come back with the ``fix property/atom`` that holds them,
     which must be defined again, with the same ID, right after ``read_restart``."""
     lmp.command(f"read_restart {restart_file}")
-    lmp.command(f"fix {HISTORY_FIX} all property/atom d2_hm2d_partner {MAXCONTACT} d2_hm2d_shear {MAXCONTACT} ghost no")
+    lmp.command(_HISTORY_FIX_COMMAND)
     lmp.command("newton off")
     lmp.command("comm_modify vel yes")
     define_dynamics(lmp, law, checks, timestep)
@@ -185,13 +239,18 @@ def write_dynamic_state(lmp, state: DiskState) -> None:
     w[:, 2] = state.omegas
     lmp.scatter("v", 1, 3, _double_array(v))
     lmp.scatter("omega", 1, 3, _double_array(w))
-    lmp.scatter("d2_hm2d_partner", 1, MAXCONTACT, _double_array(state.partners))
-    lmp.scatter("d2_hm2d_shear", 1, MAXCONTACT, _double_array(state.shear))
+    lmp.scatter(f"d2_{PARTNER_ARRAY}", 1, MAXCONTACT, _double_array(state.partners))
+    lmp.scatter(f"d2_{TANGENTIAL_ARRAY}", 1, MAXCONTACT, _double_array(state.tangential_displacement))
 
 
 def _gather(lmp, name: str, count: int, n: int) -> np.ndarray:
     data = lmp.gather(name, 1, count)
     return np.ctypeslib.as_array(data, shape=(n * count,)).reshape(n, count).copy()
+
+
+def _gather_int(lmp, name: str, n: int) -> np.ndarray:
+    data = lmp.gather(name, 0, 1)
+    return np.ctypeslib.as_array(data, shape=(n,)).copy()
 
 
 def box_lengths(lmp) -> tuple[float, float]:
@@ -214,8 +273,8 @@ def read_state(lmp) -> DiskState:
         box=box,
         velocities=_gather(lmp, "v", 3, n)[:, :2],
         omegas=_gather(lmp, "omega", 3, n)[:, 2],
-        partners=_gather(lmp, "d2_hm2d_partner", MAXCONTACT, n),
-        shear=_gather(lmp, "d2_hm2d_shear", MAXCONTACT, n),
+        partners=_gather(lmp, f"d2_{PARTNER_ARRAY}", MAXCONTACT, n),
+        tangential_displacement=_gather(lmp, f"d2_{TANGENTIAL_ARRAY}", MAXCONTACT, n),
     )
 
 
@@ -223,3 +282,26 @@ def read_forces(lmp) -> tuple[np.ndarray, np.ndarray]:
     """Net force (N, 2) and torque (N,) on every grain from the last force evaluation."""
     n = int(lmp.get_natoms())
     return _gather(lmp, "f", 3, n)[:, :2], _gather(lmp, "torque", 3, n)[:, 2]
+
+
+def take_snapshot(lmp) -> Snapshot:
+    """The exact current state (call between runs, when the history is in the atoms)."""
+    n = int(lmp.get_natoms())
+    boxlo, boxhi = lmp.extract_box()[:2]
+    return Snapshot(positions=_gather(lmp, "x", 3, n), images=_gather_int(lmp, "image", n),
+                    velocities=_gather(lmp, "v", 3, n), omegas=_gather(lmp, "omega", 3, n),
+                    partners=_gather(lmp, f"d2_{PARTNER_ARRAY}", MAXCONTACT, n),
+                    tangential_displacement=_gather(lmp, f"d2_{TANGENTIAL_ARRAY}", MAXCONTACT, n),
+                    box_low=(boxlo[0], boxlo[1]), box_high=(boxhi[0], boxhi[1]))
+
+
+def restore_snapshot(lmp, snapshot: Snapshot) -> None:
+    """Put the system back bit for bit into the state of ``snapshot`` (same atoms)."""
+    (xlo, ylo), (xhi, yhi) = snapshot.box_low, snapshot.box_high
+    lmp.command(f"change_box all x final {xlo!r} {xhi!r} y final {ylo!r} {yhi!r} units box")
+    lmp.scatter("x", 1, 3, _double_array(snapshot.positions))
+    lmp.scatter("image", 0, 1, _int_array(snapshot.images))
+    lmp.scatter("v", 1, 3, _double_array(snapshot.velocities))
+    lmp.scatter("omega", 1, 3, _double_array(snapshot.omegas))
+    lmp.scatter(f"d2_{PARTNER_ARRAY}", 1, MAXCONTACT, _double_array(snapshot.partners))
+    lmp.scatter(f"d2_{TANGENTIAL_ARRAY}", 1, MAXCONTACT, _double_array(snapshot.tangential_displacement))

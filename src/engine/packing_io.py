@@ -17,7 +17,7 @@ import xarray as xr
 
 from . import __version__
 from .params import EngineParameters
-from .protocol import PackingResult
+from .state import PackingResult, StageRecord
 
 LENGTH, FORCE, TIME = "length", "force", "time"  # the study's units (config/engine.yaml)
 
@@ -42,8 +42,10 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "branch": _var(("contact", "xy"), contacts.branch, LENGTH, "branch vector r_ij = r_i - r_j (minimum image)"),
         "force": _var(("contact", "xy"), contacts.force, FORCE, "contact force F_ij exerted by j on i (normal + tangential)"),
         "overlap": _var(c, contacts.overlap, LENGTH, "normal overlap Delta^(n) = R_i + R_j - |r_ij|"),
-        "tangential_displacement": _var(c, contacts.shear, LENGTH, "elastic tangential displacement Delta^(t), Eq. (rotation)"),
+        "tangential_displacement": _var(c, contacts.tangential_displacement, LENGTH,
+                                        "elastic tangential displacement Delta^(t), Eq. (rotation)"),
     }
+    data.update(trace_variables(result.trace))
     attrs: dict[str, Any] = {
         "title": "Jammed frictional disk packing (Lemaitre et al., PRB 103, 054110)",
         "box_length_x": float(state.box[0]),
@@ -65,6 +67,9 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "n_particles": int(state.n_particles),
         "n_contacts": int(len(contacts.i)),
         "compression_cycles": int(result.cycles),
+        "jamming_packing_fraction": float(result.jamming_packing_fraction),
+        "max_relaxed_pressure": float(result.max_relaxed_pressure),
+        "switch_packing_fraction": float(result.switch_packing_fraction),
         "md_steps": int(result.steps),
         "wall_seconds": float(result.wall_seconds),
         "lammps_version": result.lammps_version,
@@ -73,6 +78,44 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
     }
     attrs.update({f"engine_{k}": (v if not isinstance(v, bool) else int(v)) for k, v in params.as_dict().items()})
     return xr.Dataset(data, coords={"xy": ["x", "y"]}, attrs=attrs)
+
+
+# the protocol trace: one row per stage (engine.state.StageRecord), along `stage`
+TRACE_UNITS = {
+    "cycle": ("1", "compression cycle of the stage"),
+    "kind": ("", "compress, relax, final, rollback (state restored to before the stage) or switch (mu restored)"),
+    "strain": ("1", "strain of a compression stage, -ln(L_after / L_before) of the cell side"),
+    "log_strain": ("1", "-ln(L / L_0) of the cell side after the stage"),
+    "packing_fraction": ("1", "packing fraction after the stage"),
+    "pressure": (FORCE + "/" + LENGTH, "virial pressure after the stage"),
+    "contacts": ("1", "contacts after the stage"),
+    "sliding": ("1", "contacts at the Coulomb limit after the stage"),
+    "max_speed": (f"{LENGTH}/{TIME}", "max over grains of max(|v_i|, |w_i| R_i) after the stage"),
+    "mu": ("1", "friction coefficient during the stage"),
+    "md_steps": ("1", "MD steps of the stage"),
+    "timestep": (TIME, "MD timestep at the end of the stage"),
+    "residual": ("1", "max |F_i| / mean contact force (estimated from the virial) after the stage"),
+}
+
+
+def trace_variables(trace: list[StageRecord]) -> dict[str, xr.Variable]:
+    """The protocol trace as variables ``trace_<column>`` along the ``stage`` dimension."""
+    out = {}
+    for column in StageRecord.columns():
+        values = [getattr(row, column) for row in trace]
+        units, meaning = TRACE_UNITS[column]
+        array = np.asarray(values, dtype=str) if column == "kind" else np.asarray(values)
+        attrs = {"long_name": meaning} | ({"units": units} if units else {})
+        out[f"trace_{column}"] = xr.Variable(("stage",), array, attrs=attrs)
+    return out
+
+
+def read_trace(dataset: xr.Dataset) -> list[StageRecord]:
+    """The protocol trace of a packing file, as records."""
+    columns = StageRecord.columns()
+    rows = zip(*(dataset[f"trace_{column}"].values for column in columns), strict=True)
+    kinds = {"cycle": int, "kind": str, "md_steps": int}
+    return [StageRecord(**{c: kinds.get(c, float)(v) for c, v in zip(columns, row, strict=True)}) for row in rows]
 
 
 def write_atomically(dataset: xr.Dataset, path: Path) -> None:

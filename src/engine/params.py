@@ -2,7 +2,8 @@
 
 Every constant lives in that file with its units and the reason for its value; this
 module only reads, checks and types them.  Bad values raise :class:`ConfigError` naming
-the key.
+the key.  The schedule is physical (rates per unit time, durations in time units), so
+that it means the same at any timestep, fixed or adaptive.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from typing import Any
 import yaml
 
 from .contact_law import LawParameters
-from .lammps_system import StabilityChecks
+from .state import StabilityChecks
 
 DEFAULTS_FILE = Path(__file__).resolve().parents[2] / "config" / "engine.yaml"
 
@@ -38,6 +39,9 @@ class EngineParameters:
     model: str
     coulomb_cap: str
     timestep: float
+    adaptive_timestep: bool
+    max_timestep: float
+    timestep_safety: float
     steps_per_collision: float
     max_overlap: float
     check_every: int
@@ -45,20 +49,22 @@ class EngineParameters:
     initial_packing_fraction: float
     target_pressure: float
     pressure_tolerance: float
-    compression_rate: float
+    strain_rate: float
     rate_measure: str
-    compression_steps: int
-    relaxation_steps: int
+    stage_strain: float
     relaxation: str
+    relaxation_time: float
     check_interval: int
-    max_relaxation_steps: int
-    rest_speed: float
+    max_relaxation_time: float
+    overshoot_time: float
+    rest_speed_fraction: float
     relaxed_force_tolerance: float
     final_force_tolerance: float
-    max_final_relaxation_steps: int
+    max_final_relaxation_time: float
     jamming_pressure: float
     max_cycles: int
     protocol: str
+    switch_pressure: float
 
     def law(self, mu: float | None = None) -> LawParameters:
         """Contact-law constants, optionally with another friction coefficient."""
@@ -68,11 +74,18 @@ class EngineParameters:
     def checks(self) -> StabilityChecks:
         return StabilityChecks(self.steps_per_collision, self.max_overlap, self.check_every)
 
-    def length_strain_per_step(self) -> float:
-        """Compression rate as the fractional change of a box side per MD step."""
-        if self.rate_measure == "length":
-            return self.compression_rate
-        return 1.0 - (1.0 - self.compression_rate) ** 0.5  # area shrinks by compression_rate
+    def side_strain_rate(self) -> float:
+        """Compression rate as the log strain of a box side per unit time [1/time]."""
+        return self.strain_rate if self.rate_measure == "length" else 0.5 * self.strain_rate
+
+    def affine_speed(self) -> float:
+        """Approach speed the compression imposes on two touching large disks [length/time]."""
+        return self.side_strain_rate() * 2.0 * self.radius_large
+
+    def rest_speed(self) -> float:
+        """Grain speed below which a dilute relaxation counts as at rest [length/time]:
+        ``rest_speed_fraction`` of the compression's affine speed across a mean diameter."""
+        return self.rest_speed_fraction * self.side_strain_rate() * (self.radius_small + self.radius_large)
 
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -86,7 +99,16 @@ _CHOICES = {
     "protocol": ("standard", "friction_switch"),
 }
 _NON_NEGATIVE = {"mu", "gamma_n", "gamma_t", "global_damping", "jamming_pressure"}
-_FRACTIONS = {"initial_packing_fraction", "pressure_tolerance", "compression_rate"}
+_FRACTIONS = {"initial_packing_fraction", "pressure_tolerance", "stage_strain", "timestep_safety"}
+# keys of earlier versions, counted in MD steps: what replaced them
+RENAMED = {
+    "compression_rate": "strain_rate [1/time] (= the old rate per MD step / timestep)",
+    "compression_steps": "stage_strain (= the old compression_steps x rate per step)",
+    "relaxation_steps": "relaxation_time [time] (= the old steps x timestep)",
+    "max_relaxation_steps": "max_relaxation_time [time] (= the old steps x timestep)",
+    "max_final_relaxation_steps": "max_final_relaxation_time [time] (= the old steps x timestep)",
+    "rest_speed": "rest_speed_fraction (of the compression's affine speed across a mean diameter)",
+}
 
 
 def load_defaults(path: Path = DEFAULTS_FILE) -> dict[str, Any]:
@@ -98,6 +120,10 @@ def _check(name: str, value: Any, field: dataclasses.Field) -> Any:
     if name in _CHOICES:
         if value not in _CHOICES[name]:
             raise ConfigError(f"engine.{name} = {value!r}: expected one of {', '.join(_CHOICES[name])}")
+        return value
+    if field.type in (bool, "bool"):
+        if not isinstance(value, bool):
+            raise ConfigError(f"engine.{name} = {value!r}: expected true or false")
         return value
     kind = int if field.type in (int, "int") else float
     if isinstance(value, str):  # YAML 1.1 reads 1e-6 (no dot) as a string
@@ -122,18 +148,37 @@ def _check(name: str, value: Any, field: dataclasses.Field) -> Any:
     return value
 
 
+def check_overrides(overrides: dict[str, Any]) -> None:
+    """Refuse unknown or renamed keys, naming them."""
+    fields = {f.name for f in dataclasses.fields(EngineParameters)}
+    for key in overrides:
+        if key in RENAMED:
+            raise ConfigError(f"engine.{key} is no longer a parameter: use {RENAMED[key]}")
+        if key not in fields:
+            raise ConfigError(f"engine.{key}: unknown engine parameter")
+
+
 def engine_parameters(overrides: dict[str, Any] | None = None, defaults_file: Path = DEFAULTS_FILE) -> EngineParameters:
     """Defaults from ``defaults_file`` updated by ``overrides``, validated."""
     values = load_defaults(defaults_file)
+    overrides = overrides or {}
+    check_overrides(overrides)
+    values.update(overrides)
     fields = {f.name: f for f in dataclasses.fields(EngineParameters)}
-    for key, value in (overrides or {}).items():
-        if key not in fields:
-            raise ConfigError(f"engine.{key}: unknown engine parameter")
-        values[key] = value
     missing = sorted(set(fields) - set(values))
     if missing:
         raise ConfigError(f"engine parameters missing: {', '.join(missing)}")
+    unknown = sorted(set(values) - set(fields))
+    if unknown:
+        raise ConfigError(f"{defaults_file}: unknown engine parameters {', '.join(unknown)}")
     checked = {name: _check(name, values[name], field) for name, field in fields.items()}
     if checked["radius_large"] < checked["radius_small"]:
         raise ConfigError("engine.radius_large must be >= engine.radius_small")
+    if checked["adaptive_timestep"] and checked["max_timestep"] < checked["timestep"]:
+        raise ConfigError(f"engine.max_timestep = {checked['max_timestep']!r} must be >= engine.timestep = "
+                          f"{checked['timestep']!r}")
+    lowest = checked["target_pressure"] * (1 - checked["pressure_tolerance"])
+    if checked["protocol"] == "friction_switch" and not checked["jamming_pressure"] < checked["switch_pressure"] < lowest:
+        raise ConfigError(f"engine.switch_pressure = {checked['switch_pressure']!r} must lie between jamming_pressure "
+                          f"({checked['jamming_pressure']!r}) and the bottom of the target window ({lowest!r})")
     return EngineParameters(**checked)

@@ -1,38 +1,53 @@
 """The jamming protocol of the paper (Sec. II and Sec. IV.C), driven through LAMMPS.
 
 Starting from a dilute random state, the square cell is compressed isotropically in
-cycles (a compression stage at a fixed rate per MD step, then a relaxation stage) until
-the relaxed packing is jammed at the target pressure; the final state is relaxed to
-mechanical equilibrium and its velocities set to zero.  The added damping is a viscous
-drag on velocities and spins (``global_damping``).
+cycles (a compression stage at the strain rate, then a relaxation stage with the
+paper's "added damping", a viscous drag) until the relaxed packing is jammed at the
+target pressure; the final state is relaxed to mechanical equilibrium and its
+velocities set to zero.
 
-* Relaxation ``fixed`` runs the paper's schedule; ``adaptive`` ends a relaxation stage
-  as soon as its purpose is met: grains at rest (dilute gas) or force residual under
-  tolerance (jammed).
-* Near the target, compression stages shrink to the strain that a secant on P^(2/3)
-  (Hertz: P ~ (phi - phi_J)^(3/2)) predicts, and expand the cell if P overshoots.
-* ``friction_switch``: mu = 0 until the first jammed relaxed state, then mu restored.
+Compression only.  The cell is never expanded: the paper's packings are reached by
+compression from below, and frictional packings remember their history.  A stage
+whose relaxed state lies above the target window (jammed there, or still creeping there
+after ``overshoot_time``) is undone (the state before
+it is restored bit for bit) and retried with a smaller strain cap: where P^(2/3),
+linear in strain above jamming for Hertz contacts (P ~ (phi - phi_J)^(3/2)), puts the
+target between the two states, at most half the strain tried.  Below the target a
+stage strains by the cap (``stage_strain`` until an overshoot), or less where the last
+two jammed states predict the target.
 
-After every cycle a checkpoint (LAMMPS restart file + JSON of the protocol state) is
-written; a run started again with the same parameters resumes from it.
+``friction_switch`` (Sec. IV.C): mu = 0 until the first jammed relaxed state *below*
+the target window (bracketed the same way), then mu restored and compression
+continued with friction to the target.
+
+Relaxations follow the paper's fixed duration or end once their purpose is met
+(``relaxation: adaptive``): grains at rest (dilute) or force residual under tolerance
+(jammed).  With ``adaptive_timestep`` each stretch of ``check_interval`` steps runs at
+the largest safe timestep (``engine.timestep``); rates stay per unit time.
+
+Every stage is a row of the protocol trace written to the packing file.  After every
+accepted cycle a checkpoint is written; a run started again with the same parameters
+resumes from it.
 """
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 import math
-import os
 import time
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from .contact_law import Contacts, evaluate_contacts, find_overlapping_pairs
+from . import lammps_system as system
+from .checkpoint import Checkpoint
+from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
-from .lammps_system import DiskState, create_system, pair_style_command, read_forces, read_state, restore_system
 from .params import EngineParameters
+from .state import DiskState, PackingResult, Snapshot, StageRecord
+from .timestep import adaptive_timestep, max_squeeze_time
 
 
 class ProtocolError(RuntimeError):
@@ -40,53 +55,38 @@ class ProtocolError(RuntimeError):
 
 
 @dataclass
-class Monitor:
-    """What a relaxation checks, read from LAMMPS's last thermo output."""
+class Reading:
+    """A monitor reading with what the protocol derives from it."""
 
-    step: int
-    pressure: float  # virial pressure [force/length]
-    contacts: float
-    sliding: float
-    max_force: float  # max_i |F_i|
-    max_torque: float  # max_i |tau_i|
-    max_speed: float  # max_i max(|v_i|, |w_i| R_i)
+    monitor: system.Monitor
     packing_fraction: float
-    residual: float = 0.0  # max |F_i| / estimated mean contact force (0 without contacts)
+    residual: float  # max(|F_i|, 2|tau_i|/d) / mean contact force estimated from the virial
+
+    @property
+    def pressure(self) -> float:
+        return self.monitor.pressure
 
 
 @dataclass
-class ProtocolState:
-    """Protocol progress, checkpointed after each cycle."""
+class Progress:
+    """The protocol's progress, checkpointed after each accepted cycle (JSON)."""
 
     cycle: int = 0
-    steps: int = 0
+    md_steps: int = 0
     mu_now: float = 0.0
-    branch_points: list = field(default_factory=list)  # [log strain, P] of jammed relaxed states since the last unjamming
-    step: float = 0.0  # current compression strain of a stage (0: not set yet)
-    last_strain: float = 0.0  # strain of the last stage
+    timestep: float = 0.0
     log_strain: float = 0.0  # -ln(L / L_0) of the cell side
-    switched_at_cycle: int = -1
-    last_pressure: float = 0.0
+    # [log strain, P] of the accepted jammed relaxed states at the current mu, since the last unjamming
+    jammed_points: list = field(default_factory=list)
+    strain_cap: float = 0.0  # largest strain of the next stage: stage_strain, reduced by overshoots
     last_jammed: bool = False
+    last_pressure: float = 0.0
+    switched: bool = False
+    jamming_packing_fraction: float | None = None
+    switch_packing_fraction: float | None = None
+    max_relaxed_pressure: float = 0.0
     wall_seconds: float = 0.0
-
-
-@dataclass
-class PackingResult:
-    """A final packing in mechanical equilibrium and everything the packing file stores."""
-
-    state: DiskState
-    contacts: Contacts
-    net_force: np.ndarray
-    net_torque: np.ndarray
-    pressure: float
-    packing_fraction: float
-    max_force_residual: float
-    max_torque_residual: float
-    cycles: int
-    steps: int
-    wall_seconds: float
-    lammps_version: str
+    trace: list = field(default_factory=list)  # StageRecord rows as dicts
 
 
 def log(message: str, rank: int) -> None:
@@ -98,308 +98,365 @@ class JammingProtocol:
     """Runs the protocol for one packing; ``run()`` returns a :class:`PackingResult`."""
 
     def __init__(self, params: EngineParameters, n_particles: int, seed: int, lmp,
-                 checkpoint_dir: Path | None = None, verbose: bool = True, start: DiskState | None = None):
+                 checkpoint_dir=None, verbose: bool = True, start: DiskState | None = None):
         if start is not None:
             validate_start(start)
             n_particles = start.n_particles
         self.start = start
-        self.p = params
-        self.n = n_particles
+        self.params = params
+        self.n_particles = n_particles
         self.seed = seed
         self.lmp = lmp
         self.rank = int(lmp.extract_setting("world_rank"))
-        self.checkpoint_dir = Path(checkpoint_dir) if checkpoint_dir else None
+        self.checkpoint = Checkpoint(checkpoint_dir, self.fingerprint(), self.rank) if checkpoint_dir else None
         self.verbose = verbose
-        self.s = ProtocolState()
-        self._t0 = time.perf_counter()
+        self.progress = Progress()
+        self.before_stage: tuple[Snapshot, dict] | None = None  # for a rollback
+        self._clock = time.perf_counter()
+        self._disk_area = 0.0
+        self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
     # ----- set-up -------------------------------------------------------------------
     def fingerprint(self) -> str:
         """Hash of everything that determines the packing: a checkpoint is only resumed
         by the run it was written for."""
-        text = json.dumps({"params": self.p.as_dict(), "n": self.n, "seed": self.seed}, sort_keys=True)
+        text = json.dumps({"params": self.params.as_dict(), "n": self.n_particles, "seed": self.seed},
+                          sort_keys=True)
         digest = hashlib.sha256(text.encode())
         if self.start is not None:
             digest.update(np.ascontiguousarray(self.start.positions).tobytes())
             digest.update(np.ascontiguousarray(self.start.radii).tobytes())
         return digest.hexdigest()[:16]
 
-    def _mu_initial(self) -> float:
-        return 0.0 if self.p.protocol == "friction_switch" else self.p.mu
-
-    def _define_monitors(self) -> None:
-        for command in (
-            "variable hm_f atom sqrt(fx*fx+fy*fy)",
-            "compute hm_spin all property/atom tqz omegaz",
-            "variable hm_t atom abs(c_hm_spin[1])",
-            "variable hm_vt atom sqrt(vx*vx+vy*vy)",
-            "variable hm_vr atom abs(c_hm_spin[2])*radius",
-            "variable hm_v atom 0.5*(v_hm_vt+v_hm_vr+abs(v_hm_vt-v_hm_vr))",  # max of the two
-            "compute hm_max all reduce max v_hm_f v_hm_t v_hm_v",
-            "thermo_style custom step c_virial_pressure c_contacts[1] c_contacts[2] "
-            "c_hm_max[1] c_hm_max[2] c_hm_max[3] vol",
-            "thermo_modify norm no lost error",
-            f"thermo {self.p.check_interval}",
-            # the added damping: drag -gamma v on velocities, and -gamma' w on spins with
-            # gamma' = gamma <R^2>/2 (moment of inertia over mass), so both decay alike
-            f"fix hm_drag all viscous {self.p.global_damping!r}",
-            f"fix hm_spin_drag all viscous/sphere {self.p.global_damping * self._mean_r2_over_2()!r}",
-        ):
-            self.lmp.command(command)
-
-    def _mean_r2_over_2(self) -> float:
-        return 0.25 * (self.p.radius_small**2 + self.p.radius_large**2)
+    def _spin_damping(self) -> float:
+        # drag -gamma' w on spins with gamma' = gamma <R^2>/2 (moment of inertia over
+        # mass), so that velocities and spins decay alike
+        p = self.params
+        return p.global_damping * 0.25 * (p.radius_small**2 + p.radius_large**2)
 
     def _build(self) -> None:
-        state = self.start or random_start(self.n, self.p.radius_small, self.p.radius_large,
-                                           self.p.initial_packing_fraction, self.seed)
-        self.s.mu_now = self._mu_initial()
-        create_system(self.lmp, state, self.p.law(self.s.mu_now), self.p.checks(), self.p.timestep)
-        self._define_monitors()
+        p = self.params
+        state = self.start or random_start(self.n_particles, p.radius_small, p.radius_large,
+                                           p.initial_packing_fraction, self.seed)
+        self.progress.mu_now = 0.0 if p.protocol == "friction_switch" else p.mu
+        self.progress.timestep = p.timestep
+        self.progress.strain_cap = p.stage_strain
+        system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
+        system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
         self._disk_area = float(np.pi * np.sum(state.radii**2))
+        self._radii = tuple(float(r) for r in np.unique(state.radii))
 
-    def _restore(self, restart: Path, saved: dict) -> None:
-        self.s = ProtocolState(**saved["state"])
-        restore_system(self.lmp, restart, self.p.law(self.s.mu_now), self.p.checks(), self.p.timestep)
-        self._define_monitors()
-        radii = read_state(self.lmp).radii
+    def _resume(self, saved: dict) -> None:
+        self.progress = Progress(**saved)
+        p = self.params
+        system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),
+                              self.progress.timestep)
+        system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
+        radii = system.read_state(self.lmp).radii
         self._disk_area = float(np.pi * np.sum(radii**2))
-        log(f"resumed from checkpoint at cycle {self.s.cycle} (step {self.s.steps})", self.rank)
+        self._radii = tuple(float(r) for r in np.unique(radii))
+        log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})", self.rank)
 
-    # ----- checkpoints --------------------------------------------------------------
-    def _checkpoint_files(self) -> tuple[Path, Path]:
-        assert self.checkpoint_dir is not None
-        return self.checkpoint_dir / "state.restart", self.checkpoint_dir / "protocol.json"
-
-    def _load_checkpoint(self) -> dict | None:
-        if self.checkpoint_dir is None:
-            return None
-        restart, meta = self._checkpoint_files()
-        if not (restart.exists() and meta.exists()):
-            return None
-        saved = json.loads(meta.read_text())
-        if saved.get("fingerprint") != self.fingerprint():
-            raise ProtocolError(f"checkpoint in {self.checkpoint_dir} was written for other parameters; "
-                                "remove it to start again")
-        return saved
-
-    def _write_checkpoint(self) -> None:
-        if self.checkpoint_dir is None:
-            return
-        restart, meta = self._checkpoint_files()
-        if self.rank == 0:
-            self.checkpoint_dir.mkdir(parents=True, exist_ok=True)
-        tmp_restart = restart.with_name(restart.name + ".tmp")
-        self.lmp.command(f"write_restart {tmp_restart}")
-        if self.rank == 0:
-            self.s.wall_seconds += time.perf_counter() - self._t0
-            self._t0 = time.perf_counter()
-            os.replace(tmp_restart, restart)
-            tmp_meta = meta.with_name(meta.name + ".tmp")
-            tmp_meta.write_text(json.dumps({"fingerprint": self.fingerprint(), "state": asdict(self.s)}))
-            os.replace(tmp_meta, meta)
-
-    # ----- running ------------------------------------------------------------------
-    def _monitor(self) -> Monitor:
-        thermo = self.lmp.last_thermo()
-        area = float(thermo["Volume"])
-        m = Monitor(step=int(thermo["Step"]), pressure=float(thermo["c_virial_pressure"]),
-                    contacts=float(thermo["c_contacts[1]"]), sliding=float(thermo["c_contacts[2]"]),
-                    max_force=float(thermo["c_hm_max[1]"]), max_torque=float(thermo["c_hm_max[2]"]),
-                    max_speed=float(thermo["c_hm_max[3]"]), packing_fraction=self._disk_area / area)
-        if m.contacts > 0 and m.pressure > 0:
+    # ----- readings and running ---------------------------------------------------
+    def _read(self) -> Reading:
+        monitor = system.read_monitor(self.lmp)
+        residual = 0.0
+        if monitor.contacts > 0 and monitor.pressure > 0:
             # mean normal force from the virial, P = (1/2A) sum F.r, with |r| ~ mean diameter
-            mean_diameter = self.p.radius_small + self.p.radius_large
-            mean_force = 2.0 * m.pressure * area / (m.contacts * mean_diameter)
-            m.residual = max(m.max_force / mean_force, 2.0 * m.max_torque / (mean_force * mean_diameter))
-        elif m.contacts > 0:
-            m.residual = math.inf
-        return m
+            mean_diameter = self.params.radius_small + self.params.radius_large
+            mean_force = 2.0 * monitor.pressure * monitor.area / (monitor.contacts * mean_diameter)
+            residual = max(monitor.max_force / mean_force, 2.0 * monitor.max_torque / (mean_force * mean_diameter))
+        elif monitor.contacts > 0:
+            residual = math.inf
+        return Reading(monitor, self._disk_area / monitor.area, residual)
 
-    def _run(self, steps: int, start: int | None = None, stop: int | None = None) -> None:
-        bounds = f" start {start} stop {stop}" if start is not None else ""
-        self.lmp.command(f"run {steps}{bounds}")
-        self.s.steps += steps
+    def _next_timestep(self, reading: Reading, affine_speed: float) -> float:
+        p = self.params
+        if not p.adaptive_timestep:
+            return p.timestep
+        return adaptive_timestep(reading.monitor.collision_time, reading.monitor.max_speed, affine_speed,
+                                 self._radii, p.law(self.progress.mu_now), p.steps_per_collision,
+                                 p.timestep_safety, p.max_timestep)
 
-    def _compress(self, strain: float) -> Monitor:
-        """Change the cell side by the factor exp(-strain) at the compression rate."""
-        rate = self.p.length_strain_per_step()
-        total = max(self.p.check_interval, int(round(abs(math.expm1(-strain)) / rate)))
-        factor = math.exp(-strain)
-        self.lmp.command(f"fix hm_deform all deform 1 x scale {factor!r} y scale {factor!r} remap x")
-        begin = int(self.lmp.get_thermo("step"))
-        done = 0
-        while done < total:
-            chunk = min(self.p.check_interval, total - done)
-            self._run(chunk, begin, begin + total)
-            done += chunk
-        self.lmp.command("unfix hm_deform")
-        self.s.log_strain += strain
-        self.s.last_strain = strain
-        return self._monitor()
+    def _max_squeeze_time(self, reading: Reading) -> float:
+        if not self.params.adaptive_timestep:
+            return math.inf
+        affine = self.params.affine_speed()
+        return max_squeeze_time(2.0 * reading.monitor.max_speed + affine, affine, self._radii, self.params.kn)
 
-    def _relaxed(self, m: Monitor, tolerance: float) -> bool:
-        if m.pressure > self.p.jamming_pressure:
-            return m.residual < tolerance
-        return m.max_speed < self.p.rest_speed
+    def _set_timestep(self, dt: float) -> None:
+        if dt != self.progress.timestep:
+            system.set_timestep(self.lmp, dt)
+            self.progress.timestep = dt
 
-    def _relax(self, tolerance: float, max_steps: int, fixed: bool) -> tuple[Monitor, int]:
+    def _compress(self, strain: float, reading: Reading) -> tuple[Reading, int]:
+        """Shrink the cell side by exp(-strain) at the strain rate, in stretches of at
+        most check_interval steps, each at its own timestep."""
+        p = self.params
+        rate = p.side_strain_rate()
+        remaining_time = strain / rate
         steps = 0
-        m = self._monitor()
-        target = self.p.relaxation_steps if fixed else max_steps
-        while steps < target:
-            chunk = min(self.p.check_interval, target - steps)
-            self._run(chunk)
-            steps += chunk
-            m = self._monitor()
-            if not fixed and self._relaxed(m, tolerance):
+        while remaining_time > 0:
+            dt = self._next_timestep(reading, p.affine_speed())
+            self._set_timestep(dt)
+            longest = min(remaining_time, self._max_squeeze_time(reading))
+            n = max(1, min(p.check_interval, math.ceil(longest / dt - 1e-9)))
+            stretch_time = min(n * dt, remaining_time)
+            system.deform_and_run(self.lmp, math.exp(-rate * stretch_time), n)
+            remaining_time -= stretch_time
+            steps += n
+            reading = self._read()
+        self.progress.log_strain += strain
+        self.progress.md_steps += steps
+        return reading, steps
+
+    def _at_rest_or_balanced(self, reading: Reading, tolerance: float) -> bool:
+        if reading.pressure > self.params.jamming_pressure:
+            return reading.residual < tolerance
+        return reading.monitor.max_speed < self.params.rest_speed()
+
+    def _relax(self, tolerance: float, max_time: float, fixed: bool,
+               overshoot: float = math.inf) -> tuple[Reading, int, float]:
+        """Relax at fixed cell for ``relaxation_time`` (fixed) or until at rest or balanced
+        (at most ``max_time``); returns the reading, the MD steps and the time relaxed.
+        Adaptive relaxations also end once the pressure is still
+        above ``overshoot`` after ``overshoot_time`` (the stage overshot: no need to wait
+        for a creeping frictional state to settle up there)."""
+        p = self.params
+        duration = p.relaxation_time if fixed else max_time
+        elapsed, steps = 0.0, 0
+        reading = self._read()
+        while elapsed < duration * (1 - 1e-12):
+            dt = self._next_timestep(reading, 0.0)
+            self._set_timestep(dt)
+            n = max(1, min(p.check_interval, math.ceil((duration - elapsed) / dt - 1e-9)))
+            system.run(self.lmp, n)
+            elapsed += n * dt
+            steps += n
+            reading = self._read()
+            if fixed:
+                continue
+            if self._at_rest_or_balanced(reading, tolerance):
                 break
-        return m, steps
+            if elapsed >= p.overshoot_time and reading.pressure > overshoot:
+                break
+        self.progress.md_steps += steps
+        return reading, steps, elapsed
+
+    # ----- the trace ----------------------------------------------------------------
+    def _record(self, kind: str, reading: Reading, steps: int, strain: float = 0.0) -> None:
+        record = StageRecord(cycle=self.progress.cycle, kind=kind, strain=strain,
+                             log_strain=self.progress.log_strain, packing_fraction=reading.packing_fraction,
+                             pressure=reading.pressure, contacts=reading.monitor.contacts,
+                             sliding=reading.monitor.sliding, max_speed=reading.monitor.max_speed,
+                             mu=self.progress.mu_now, md_steps=steps, timestep=self.progress.timestep,
+                             residual=reading.residual)
+        self.progress.trace.append(asdict(record))
+        if self.verbose:
+            elapsed = self.progress.wall_seconds + time.perf_counter() - self._clock
+            log(f"cycle {record.cycle:4d} {kind:8s} strain {strain:9.3g} phi {record.packing_fraction:.5f} "
+                f"P {record.pressure:<10.5g} contacts {record.contacts:5.0f} sliding {record.sliding:4.0f} "
+                f"residual {record.residual:9.3g} max speed {record.max_speed:9.3g} mu {record.mu:g} "
+                f"dt {record.timestep:.3g} steps {steps:8d} total {self.progress.md_steps:10d} "
+                f"wall {elapsed:8.1f} s", self.rank)
+
+    # ----- the schedule -------------------------------------------------------------
+    def _before_switch(self) -> bool:
+        return self.params.protocol == "friction_switch" and not self.progress.switched
+
+    def _upper_pressure(self) -> float:
+        """The highest pressure a relaxed state may have and be kept: the top of the target
+        window, or ``switch_pressure`` while a friction-switch run is frictionless."""
+        p = self.params
+        return p.switch_pressure if self._before_switch() else p.target_pressure * (1 + p.pressure_tolerance)
+
+    def _aim_pressure(self) -> float:
+        return 0.5 * self.params.switch_pressure if self._before_switch() else self.params.target_pressure
 
     def _next_strain(self) -> float:
-        """Strain of the next compression stage (negative: an expansion).
+        """Strain of the next compression stage (always > 0): the current cap, or less
+        where the last two jammed states predict the aim closer (P^(2/3) linear in strain)."""
+        progress, aim = self.progress, self._aim_pressure() ** (2 / 3)
+        strain = progress.strain_cap
+        if len(progress.jammed_points) >= 2:
+            (e1, p1), (e2, p2) = progress.jammed_points[-2:]
+            slope = (p2 ** (2 / 3) - p1 ** (2 / 3)) / (e2 - e1) if e2 > e1 else 0.0
+            if slope > 0 and aim > p2 ** (2 / 3):
+                strain = min(strain, (aim - p2 ** (2 / 3)) / slope)
+        return strain
 
-        Below the target a stage compresses by ``step`` (initially the paper's
-        compression_steps at the compression rate), or less where the last two jammed
-        relaxed states predict the target closer: P^(2/3) is linear in strain above
-        jamming for Hertz contacts (P ~ (phi - phi_J)^(3/2)).  Above the target the
-        cell expands by the strain the same secant predicts (half the last stage
-        without one), and ``step`` is halved, so that the target is bracketed ever
-        more tightly from below."""
-        target, tol = self.p.target_pressure, self.p.pressure_tolerance
-        cycle_strain = self.p.length_strain_per_step() * self.p.compression_steps
-        if self.s.step <= 0:
-            self.s.step = cycle_strain
-        pressure = self.s.last_pressure
-        points = self.s.branch_points
-        predicted = None
-        if len(points) >= 2:
-            (e1, p1), (e2, p2) = points[-2], points[-1]
-            slope = (p2 ** (2 / 3) - p1 ** (2 / 3)) / (e2 - e1) if e2 != e1 else 0.0
-            if slope > 0:
-                predicted = (target ** (2 / 3) - p2 ** (2 / 3)) / slope
-        if pressure > target * (1 + tol):
-            self.s.step *= 0.5
-            strain = predicted if predicted is not None and predicted < 0 else -0.5 * abs(self.s.last_strain)
-            return max(strain, -cycle_strain)
-        if predicted is not None and predicted > 0:
-            return min(predicted, self.s.step)
-        return self.s.step
+    def _smaller_cap(self, tried: float, overshoot_pressure: float) -> float:
+        """The strain cap after a stage of strain ``tried`` overshot to ``overshoot_pressure``
+        from the state now restored: regula falsi on P^(2/3) between the two (jamming
+        assumed here when this state is unjammed, which undershoots), kept within
+        [10 %, 50 %] of ``tried`` so that every overshoot at least halves the cap."""
+        progress, aim = self.progress, self._aim_pressure() ** (2 / 3)
+        below = progress.last_pressure ** (2 / 3) if progress.last_jammed else 0.0
+        over = overshoot_pressure ** (2 / 3)
+        fraction = (aim - below) / (over - below) if over > below else 0.5
+        return tried * min(max(fraction, 0.1), 0.5)
 
-    def _progress(self, stage: str, m: Monitor, seconds: float, steps: int) -> None:
-        if self.verbose:
-            rate = steps / seconds if seconds > 0 else float("nan")
-            log(f"cycle {self.s.cycle:4d} {stage:9s} step {self.s.steps:10d} phi {m.packing_fraction:.5f} "
-                f"P {m.pressure:.5g} contacts {m.contacts:.0f} residual {m.residual:.3g} "
-                f"max speed {m.max_speed:.3g} mu {self.s.mu_now:g} {rate:.0f} steps/s", self.rank)
+    def _within_target(self, reading: Reading) -> bool:
+        return abs(reading.pressure / self.params.target_pressure - 1.0) <= self.params.pressure_tolerance
 
-    def _within_target(self, m: Monitor) -> bool:
-        return abs(m.pressure / self.p.target_pressure - 1.0) <= self.p.pressure_tolerance
+    def _jammed(self, reading: Reading) -> bool:
+        """A relaxed state with a pressure is jammed: a gas comes to rest at P = 0 (the
+        residual only ends a relaxation; a fixed one may end before it is reached)."""
+        return reading.pressure > self.params.jamming_pressure
+
+    def _save_before_stage(self) -> None:
+        progress = asdict(self.progress)
+        progress.pop("trace")
+        self.before_stage = (system.take_snapshot(self.lmp), progress)
+
+    def _roll_back(self, reading: Reading, tried: float) -> None:
+        """Undo the last stage (of strain ``tried``): restore the state before it and
+        retry with a smaller strain cap."""
+        snapshot, saved = self.before_stage
+        now = self.progress
+        self.progress = Progress(**copy.deepcopy(saved), trace=now.trace)
+        # the cost and the attempts stay counted (max_cycles bounds them)
+        self.progress.md_steps, self.progress.wall_seconds, self.progress.cycle = now.md_steps, now.wall_seconds, now.cycle
+        self.progress.strain_cap = self._smaller_cap(tried, reading.pressure)
+        system.set_timestep(self.lmp, self.progress.timestep)  # the one that was safe there
+        system.set_contact_law(self.lmp, self.params.law(self.progress.mu_now), self.params.checks())
+        system.restore_snapshot(self.lmp, snapshot)
+        system.refresh(self.lmp)
+        self._record("rollback", self._read(), 0, strain=0.0)
+
+    def _cycle(self, fixed: bool) -> Reading:
+        """One compression stage and its relaxation; kept, or rolled back if it overshoots."""
+        p = self.params
+        self.progress.cycle += 1
+        self._save_before_stage()
+        strain = self._next_strain()
+        reading, steps = self._compress(strain, self._read())
+        self._record("compress", reading, steps, strain)
+        reading, steps, _ = self._relax(p.relaxed_force_tolerance, p.max_relaxation_time, fixed,
+                                        overshoot=self._upper_pressure())
+        self._record("relax", reading, steps)
+        jammed = self._jammed(reading)
+        if reading.pressure > self._upper_pressure():  # relaxed and jammed there, or creeping there
+            self._roll_back(reading, strain)
+            return self._read()
+        self._accept(reading, jammed)
+        return reading
+
+    def _accept(self, reading: Reading, jammed: bool) -> None:
+        progress = self.progress
+        progress.last_jammed, progress.last_pressure = jammed, reading.pressure
+        if jammed:
+            progress.jammed_points.append([progress.log_strain, reading.pressure])
+            progress.max_relaxed_pressure = max(progress.max_relaxed_pressure, reading.pressure)
+            if progress.jamming_packing_fraction is None:
+                progress.jamming_packing_fraction = reading.packing_fraction
+            if self._before_switch():
+                self._switch_friction_on(reading)
+        else:
+            progress.jammed_points = []
+        self._write_checkpoint()
+
+    def _switch_friction_on(self, reading: Reading) -> None:
+        """Friction restored at the first jammed frictionless state below the target: the
+        bracket and the secant points of the frictionless branch no longer apply."""
+        progress = self.progress
+        progress.mu_now = self.params.mu
+        progress.switched = True
+        progress.switch_packing_fraction = reading.packing_fraction
+        progress.jammed_points = progress.jammed_points[-1:]
+        progress.strain_cap = self.params.stage_strain
+        system.set_contact_law(self.lmp, self.params.law(progress.mu_now), self.params.checks())
+        system.refresh(self.lmp)  # the collision time of the frictional law, for the next timestep
+        self._record("switch", self._read(), 0)
+
+    def _write_checkpoint(self) -> None:
+        self.progress.wall_seconds += time.perf_counter() - self._clock
+        self._clock = time.perf_counter()
+        if self.checkpoint is not None:
+            self.checkpoint.write(self.lmp, asdict(self.progress), self.before_stage)
 
     def run(self) -> PackingResult:
-        saved = self._load_checkpoint()
+        saved = self.checkpoint.load() if self.checkpoint is not None else None
         if saved is None:
             self._build()
-            self.lmp.command("run 0")
-            m = self._monitor()
         else:
-            restart, _ = self._checkpoint_files()
-            self._restore(restart, saved)
-            self.lmp.command("run 0")
-            m = self._monitor()
-        fixed = self.p.relaxation == "fixed"
+            progress, self.before_stage = saved
+            self._resume(progress)
+        system.refresh(self.lmp)
+        reading = self._read()
+        fixed = self.params.relaxation == "fixed"
         while True:
-            m = self._cycles(m, fixed)
+            # within the target window the final relaxation decides (a relaxed state there
+            # may still creep; it has max_final_relaxation_time to settle)
+            while self._before_switch() or not self._within_target(reading):
+                reading = self._next_cycle(reading, fixed)
             result = self._finish()
             if result is not None:
                 return result
-            # the packing crept or unjammed instead of settling: compress on
-            self.s.last_jammed = False
-            m = self._monitor()
-            log(f"cycle {self.s.cycle}: final relaxation did not settle (P = {m.pressure:.4g}, residual "
-                f"{m.residual:.3g}); back to compression cycles", self.rank)
+            reading = self._after_unsettled_final(fixed)
 
-    def _cycles(self, m: Monitor, fixed: bool) -> Monitor:
-        """Compression cycles until a relaxed, jammed state lies within the target pressure."""
-        while not (self.s.last_jammed and self._within_target(m)):
-            if self.s.cycle >= self.p.max_cycles:
-                raise ProtocolError(f"no packing at P = {self.p.target_pressure} after {self.s.cycle} cycles "
-                                    f"(last P = {m.pressure:.4g}); raise max_cycles or the compression rate")
-            self.s.cycle += 1
-            t = time.perf_counter()
-            steps0 = self.s.steps
-            m = self._compress(self._next_strain())
-            self._progress("compress", m, time.perf_counter() - t, self.s.steps - steps0)
-            t = time.perf_counter()
-            m, steps = self._relax(self.p.relaxed_force_tolerance, self.p.max_relaxation_steps, fixed)
-            self._progress("relax", m, time.perf_counter() - t, steps)
-            jammed = m.pressure > self.p.jamming_pressure and m.residual < self.p.relaxed_force_tolerance
-            self.s.last_jammed, self.s.last_pressure = jammed, m.pressure
-            if jammed:
-                self.s.branch_points.append([self.s.log_strain, m.pressure])
-            else:
-                self.s.branch_points = []
-            if jammed and self.p.protocol == "friction_switch" and self.s.switched_at_cycle < 0:
-                self._switch_friction_on()
-                # friction changes P(strain): forget the frictionless points but this one
-                self.s.branch_points = self.s.branch_points[-1:]
-            self._write_checkpoint()
-        return m
+    def _next_cycle(self, reading: Reading, fixed: bool) -> Reading:
+        if self.progress.cycle >= self.params.max_cycles:
+            raise ProtocolError(f"no packing at P = {self.params.target_pressure} after {self.progress.cycle} "
+                                f"cycles (last P = {reading.pressure:.4g}); raise max_cycles or the strain rate")
+        return self._cycle(fixed)
 
-    def _switch_friction_on(self) -> None:
-        self.s.mu_now = self.p.mu
-        self.s.switched_at_cycle = self.s.cycle
-        self.lmp.command(pair_style_command(self.p.law(self.s.mu_now), self.p.checks()))
-        log(f"cycle {self.s.cycle}: jammed without friction; mu switched to {self.p.mu:g}", self.rank)
+    def _after_unsettled_final(self, fixed: bool) -> Reading:
+        """The final relaxation left the target window or did not settle (a creeping
+        frictional packing): undo the last stage from above, else compress on from below."""
+        reading = self._read()
+        log(f"cycle {self.progress.cycle}: final relaxation did not settle (P = {reading.pressure:.4g}, residual "
+            f"{reading.residual:.3g}); back to compression cycles", self.rank)
+        self.progress.last_jammed = False
+        if reading.pressure > self._upper_pressure():
+            if self.before_stage is None:  # only before any stage was kept: cannot happen above the window
+                raise ProtocolError("the final relaxation rose above the target window with no stage to undo")
+            self._roll_back(reading, self._last_strain())
+        # compress on (with the smaller cap after a rollback): the state now is not
+        # offered to the final relaxation again without a stage in between
+        return self._next_cycle(self._read(), fixed)
+
+    def _last_strain(self) -> float:
+        return next(row["strain"] for row in reversed(self.progress.trace) if row["kind"] == "compress")
 
     def _finish(self) -> PackingResult | None:
         """Relax to mechanical equilibrium, zero velocities and spins, and verify the
-        exact residuals; relax further (within max_final_relaxation_steps) if needed.
+        exact residuals; relax further (within max_final_relaxation_time) if needed.
         None if the state does not settle within that budget or leaves the target
-        pressure window (a creeping frictional packing): the caller compresses on."""
-        tolerance = self.p.final_force_tolerance
-        budget = self.p.max_final_relaxation_steps
+        pressure window."""
+        p = self.params
+        tolerance = p.final_force_tolerance
         # the monitor's residual estimates the mean contact force from the virial; aim
         # below the tolerance so that the exact check passes at the first try
         monitor_target = 0.3 * tolerance
-        spent = 0
+        spent = 0.0
         while True:
-            t = time.perf_counter()
-            m, steps = self._relax(monitor_target, budget - spent, fixed=False)
-            spent += steps
-            self._progress("final", m, time.perf_counter() - t, steps)
-            if not self._within_target(m):
+            reading, steps, elapsed = self._relax(monitor_target, p.max_final_relaxation_time - spent, fixed=False)
+            spent += elapsed
+            self._record("final", reading, steps)
+            if not self._within_target(reading):
                 return None
-            result = self._static_result()
-            if max(result.max_force_residual, result.max_torque_residual) <= tolerance:
-                return result
-            if spent >= budget:
+            self.progress.wall_seconds += time.perf_counter() - self._clock
+            self._clock = time.perf_counter()
+            static = measure_static_packing(self.lmp, self.params.law(self.progress.mu_now))
+            if max(static.max_force_residual, static.max_torque_residual) <= tolerance:
+                return self._result(static)
+            if spent >= p.max_final_relaxation_time:
                 return None
             monitor_target *= 0.3
 
-    def _static_result(self) -> PackingResult:
-        # zero the velocities and spins: the state is then static, and its forces are
-        # those of mechanical equilibrium (no damping terms)
-        self.lmp.command("velocity all set 0.0 0.0 0.0")
-        self.lmp.command("set group all omega 0.0 0.0 0.0")
-        self.lmp.command("run 0")
-        state = read_state(self.lmp)
-        net_force, net_torque = read_forces(self.lmp)
-        pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
-        contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
-                                     state.box, state.pair_shear(pairs), self.p.law(self.s.mu_now))
-        area = state.box[0] * state.box[1]
-        force = contacts.force
-        mean_force = float(np.mean(np.hypot(force[:, 0], force[:, 1])))
-        mean_torque = float(np.mean(np.abs(contacts.torque))) if self.s.mu_now > 0 else 0.0
-        self.s.wall_seconds += time.perf_counter() - self._t0
-        self._t0 = time.perf_counter()
+    def _result(self, static) -> PackingResult:
+        progress = self.progress
         return PackingResult(
-            state=state, contacts=contacts, net_force=net_force, net_torque=net_torque,
-            pressure=float(np.sum(force * contacts.branch) / (2.0 * area)),
-            packing_fraction=float(np.pi * np.sum(state.radii**2) / area),
-            max_force_residual=float(np.max(np.hypot(net_force[:, 0], net_force[:, 1])) / mean_force),
-            max_torque_residual=float(np.max(np.abs(net_torque)) / mean_torque) if mean_torque > 0 else 0.0,
-            cycles=self.s.cycle, steps=self.s.steps, wall_seconds=self.s.wall_seconds,
+            state=static.state, contacts=static.contacts, net_force=static.net_force,
+            net_torque=static.net_torque, pressure=static.pressure, packing_fraction=static.packing_fraction,
+            max_force_residual=static.max_force_residual, max_torque_residual=static.max_torque_residual,
+            cycles=progress.cycle, steps=progress.md_steps, wall_seconds=progress.wall_seconds,
             lammps_version=str(self.lmp.version()),
+            trace=[StageRecord(**row) for row in progress.trace],
+            jamming_packing_fraction=float(progress.jamming_packing_fraction
+                                           if progress.jamming_packing_fraction is not None else static.packing_fraction),
+            max_relaxed_pressure=float(progress.max_relaxed_pressure),
+            switch_packing_fraction=(float(progress.switch_packing_fraction)
+                                     if progress.switch_packing_fraction is not None else float("nan")),
         )

@@ -52,7 +52,7 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
                  checkpoint_dir: Path | None = None, verbose: bool = True, start=None) -> None:
     """Run the protocol and write the packing file ``out`` (rank 0).
 
-    ``start`` (a :class:`~engine.lammps_system.DiskState`) replaces the seeded random
+    ``start`` (a :class:`~engine.state.DiskState`) replaces the seeded random
     start; it is validated first."""
     from .lammps_system import explain_blow_up, is_timestep_failure
     from .packing_io import packing_dataset, write_atomically
@@ -64,11 +64,12 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
         rank = int(lmp.extract_setting("world_rank"))
         if int(lmp.extract_setting("world_size")) == 1:  # ranks may span machines, each with its share
             refuse_if_too_large(n_particles)
+        protocol = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose, start=start)
         try:
-            result = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose,
-                                     start=start).run()
+            result = protocol.run()
         except Exception as error:
-            failure = explain_blow_up(error, lmp, params.timestep, params.steps_per_collision,
+            failure = explain_blow_up(error, lmp, protocol.progress.timestep or params.timestep,
+                                      params.steps_per_collision,
                                       engine_parameters().steps_per_collision)
             if rank == 0 and checkpoint_dir is not None and is_timestep_failure(failure):
                 shutil.rmtree(checkpoint_dir, ignore_errors=True)  # a resumed run would fail the same way

@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 
 from engine.contact_law import evaluate_contacts, find_overlapping_pairs
-from engine.lammps_system import DiskState, read_forces, read_state
+from engine.lammps_system import read_forces, read_state
 from engine.packing_io import read_packing
 from engine.simulate import make_packing, parameters_from_args
+from engine.state import DiskState
 from engine_helpers import contact_force_components, lammps_with, law, random_overlapping_state
 
 TESTS = Path(__file__).resolve().parent
@@ -109,10 +110,10 @@ def test_slip_rule_never_exceeds_the_cap_nor_creates_energy(model):
         v_half = after.velocities - 0.5 * dt * force  # what the plugin saw (velocity Verlet)
         w_half = after.omegas - 0.5 * dt * torque / (0.5 * after.radii**2)
         pairs = find_overlapping_pairs(after.positions, after.radii, after.box)
-        old = before.pair_shear(pairs)
+        old = before.pair_tangential_displacement(pairs)
         trial = evaluate_contacts(pairs, after.positions, v_half, w_half, after.radii, after.box, old, no_slip,
-                                  dt=dt, update_history=True).shear
-        stored = after.pair_shear(pairs)
+                                  dt=dt, update_history=True).tangential_displacement
+        stored = after.pair_tangential_displacement(pairs)
         now = evaluate_contacts(pairs, after.positions, after.velocities, after.omegas, after.radii, after.box,
                                 stored, contact_law)
         cap = mu * 2e6 * np.sqrt(now.overlap * after.radii[pairs[:, 0]] * after.radii[pairs[:, 1]]

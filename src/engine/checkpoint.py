@@ -1,0 +1,73 @@
+"""Checkpoints of the jamming protocol: a LAMMPS restart file, a JSON file of the
+protocol's progress, and the snapshot of the state before the last stage (so that a
+resumed run can still undo that stage), written together after each accepted cycle
+(rank 0 renames them into place, the progress last, so a checkpoint is whole or
+absent).  A run resumes a checkpoint only if it was written for the same parameters
+(the fingerprint)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+
+from .lammps_system import write_restart
+from .state import Snapshot
+
+
+class CheckpointError(RuntimeError):
+    """A checkpoint exists but belongs to another run."""
+
+
+class Checkpoint:
+    """The checkpoint folder of one packing."""
+
+    def __init__(self, folder: Path, fingerprint: str, rank: int):
+        self.folder = Path(folder)
+        self.fingerprint = fingerprint
+        self.rank = rank
+        self.restart_file = self.folder / "state.restart"
+        self.progress_file = self.folder / "protocol.json"
+        self.before_stage_file = self.folder / "before_stage.npz"
+
+    def load(self) -> tuple[dict, tuple[Snapshot, dict] | None] | None:
+        """The saved progress and the state before its last stage (or None), or None where
+        there is no checkpoint."""
+        if not (self.restart_file.exists() and self.progress_file.exists()):
+            return None
+        saved = json.loads(self.progress_file.read_text())
+        if saved.get("fingerprint") != self.fingerprint:
+            raise CheckpointError(f"checkpoint in {self.folder} was written for other parameters; "
+                                  "remove it to start again")
+        before = None
+        if saved.get("before_stage") and self.before_stage_file.exists():
+            with np.load(self.before_stage_file) as arrays:
+                snapshot = Snapshot(**{f.name: arrays[f.name] for f in fields(Snapshot) if not f.name.startswith("box")},
+                                    box_low=tuple(arrays["box_low"]), box_high=tuple(arrays["box_high"]))
+            before = (snapshot, saved["before_stage"])
+        return saved["progress"], before
+
+    def write(self, lmp, progress: dict, before_stage: tuple[Snapshot, dict] | None = None) -> None:
+        """Write the LAMMPS state (all ranks), ``progress`` and ``before_stage`` (rank 0)."""
+        if self.rank == 0:
+            self.folder.mkdir(parents=True, exist_ok=True)
+        tmp_restart = self.restart_file.with_name(self.restart_file.name + ".tmp")
+        write_restart(lmp, tmp_restart)
+        if self.rank == 0:
+            os.replace(tmp_restart, self.restart_file)
+            if before_stage is not None:
+                tmp_npz = self.before_stage_file.with_name("before_stage.tmp.npz")
+                np.savez(tmp_npz, **{f.name: np.asarray(getattr(before_stage[0], f.name)) for f in fields(Snapshot)})
+                os.replace(tmp_npz, self.before_stage_file)
+            tmp = self.progress_file.with_name(self.progress_file.name + ".tmp")
+            tmp.write_text(json.dumps({"fingerprint": self.fingerprint, "progress": progress,
+                                       "before_stage": before_stage[1] if before_stage is not None else None}))
+            os.replace(tmp, self.progress_file)
+
+    def remove(self) -> None:
+        if self.rank == 0:
+            shutil.rmtree(self.folder, ignore_errors=True)
