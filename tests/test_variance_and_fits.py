@@ -77,3 +77,64 @@ def test_bootstrap_intervals_cover_the_truth_at_about_the_stated_rate():
 def test_fit_window_must_hold_points():
     with pytest.raises(ValueError, match="fit window"):
         bootstrap_exponent(np.array([1.0, 2.0]), np.ones((3, 2)), lambda s: s.mean(axis=0), (5.0, 6.0))
+
+
+def gaussian_pressure_spectra(rng, box: float, n_max: int, nu: float, samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """sigma1_s(k) of Gaussian fields with C_ring_11 = A <|sigma1|^2> = k^-nu (A = box^2)."""
+    n = np.arange(-n_max, n_max + 1)
+    k = 2 * np.pi * n / box
+    kabs = np.hypot(*np.meshgrid(k, k, indexing="ij"))
+    power = np.zeros_like(kabs)
+    power[kabs > 0] = kabs[kabs > 0] ** (-nu) / box**2
+    shape = (samples, *kabs.shape)
+    sigma1 = (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * np.sqrt(power / 2)
+    sigma1[:, n_max, n_max] = 10.0 + 0.3 * rng.normal(size=samples)  # mean pressures within a window
+    return sigma1, k
+
+
+GRIDS = {"paper": (106.0, 64, (3.0, 25.0)), "N1024": (27.0, 32, (1.0, 6.5))}
+
+
+@pytest.mark.parametrize("grid", list(GRIDS))
+@pytest.mark.parametrize("nu", [0.0, 0.5, 1.0, 1.5])
+def test_grid_model_recovers_nu_from_the_variance_where_the_log_slope_is_biased(grid, nu):
+    """Synthetic Gaussian ensembles with C_ring_11 ~ k^-nu: nu_V (V_P^(k!=0) fitted by the grid
+    model) recovers nu within its interval; the log slope of V_P misses 2 - nu by > 0.2 for
+    nu >= 1 on both grids (the finite-grid bias the grid model removes)."""
+    from analysis.fits import grid_model_exponent
+    from analysis.variance import GridVarianceModel
+
+    box, n_max, window = GRIDS[grid]
+    rng = np.random.default_rng(int(10 * nu) + len(grid))
+    sigma1, k = gaussian_pressure_spectra(rng, box, n_max, nu, samples=16)
+    radii = np.geomspace(1.0, box / 4, 20)
+    vp = pressure_variance(sigma1, k, box, radii)
+    model = GridVarianceModel(box, n_max, radii)
+    fit = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, sign=1.0,
+                             resamples=200, estimator=lambda mask, y: grid_model_exponent(model, mask, y))
+    assert fit.low < nu < fit.high
+    assert abs(fit.value - nu) < 0.15
+    slope = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, resamples=50)
+    if nu >= 1.0:
+        assert slope.value - (2 - nu) > 0.2
+
+
+def test_grid_model_intervals_cover_at_close_to_the_nominal_rate():
+    """Over 40 independent synthetic ensembles (nu = 1, the small grid, 10 samples), the
+    95 % interval of nu_V holds the true nu in 85-100 % of them."""
+    from analysis.fits import grid_model_exponent
+    from analysis.variance import GridVarianceModel
+
+    box, n_max, window = GRIDS["N1024"]
+    radii = np.geomspace(1.0, box / 4, 16)
+    model = GridVarianceModel(box, n_max, radii)
+    rng = np.random.default_rng(11)
+    hits = 0
+    for _ in range(40):
+        sigma1, k = gaussian_pressure_spectra(rng, box, n_max, 1.0, samples=10)
+        vp = pressure_variance(sigma1, k, box, radii)
+        fit = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, sign=1.0,
+                                 resamples=200, estimator=lambda mask, y: grid_model_exponent(model, mask, y),
+                                 seed=int(rng.integers(1 << 30)))
+        hits += fit.low < 1.0 < fit.high
+    assert 34 <= hits <= 40

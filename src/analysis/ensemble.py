@@ -21,8 +21,14 @@ Layout (netCDF4; every variable has ``units`` and ``long_name``):
   ``V_P_truncation(radius)``: Eq. (eqvar).
 * ``pressure_transform(m, r)``, ``torque_transform(m, r)``: Eq. (transforms) of the
   shell-averaged C_ring_11 and C_ring_44, m = 0, 2, 4.
+* ``V_P_fluctuation(radius)``: V_P without its k = 0 term, the spread of the samples'
+  mean pressures (set by the protocol's target window, not by correlations).
 * attributes: ``nu``, ``nu_low``, ``nu_high`` (from C_ring_11), ``nu_block*`` (from the
-  pressure block), ``eta*`` (from V_P), ``torque_alpha*`` (C_ring_44 ~ k^alpha; > 0 is
+  pressure block), ``eta*`` (log slope of V_P: the paper's estimator, biased on a finite
+  grid), ``nu_variance*`` (nu_V: V_P_fluctuation fitted by the V_P that C_ring_11 ~ k^-nu
+  gives on this grid, :class:`analysis.variance.GridVarianceModel`), ``eta_grid*`` (2 -
+  nu_V), ``nu_plus_eta_grid*`` (nu + eta_grid, joint bootstrap; 2 if the paper's relation
+  holds), ``mean_pressure_variance``, ``torque_alpha*`` (C_ring_44 ~ k^alpha; > 0 is
   hyperuniform), ``nu_plus_eta`` (the paper's relation nu = 2 - eta predicts 2), the fit
   windows, ``confidence``, ``n_samples``, ``box_length``, ``box_length_spread``, and the
   condition (mu, model, protocol, n_particles).
@@ -40,11 +46,11 @@ import xarray as xr
 from engine.packing_io import write_atomically
 
 from .correlations import block_average, correlation_matrices
-from .fits import Exponent, bootstrap_exponent
+from .fits import Exponent, bootstrap_exponent, grid_model_exponent, log_slope
 from .spectrum import COMPONENTS
 from .spectrum_file import complex_values
 from .transforms import transform_tabulated
-from .variance import combine, pressure_variance
+from .variance import GridVarianceModel, combine, pressure_variance
 
 STRESS2 = "(force/length)^2 length^2"  # C = A <sigma sigma*>: stress^2 x area
 
@@ -56,6 +62,30 @@ def _var(dims: tuple, data: np.ndarray, units: str, long_name: str) -> tuple:
 def _exponent_attrs(prefix: str, fit: Exponent) -> dict:
     return {prefix: fit.value, f"{prefix}_low": fit.low, f"{prefix}_high": fit.high,
             f"{prefix}_window": list(fit.window), f"{prefix}_points": fit.n_points}
+
+
+def _nu_plus_eta_grid(shell_k, per_shell_11, nu_window, radii, vp_rows, eta_window, grid_fit, confidence,
+                      resamples, seed: int = 1) -> dict:
+    """nu + eta_grid = 2 + nu - nu_V with an interval from a joint bootstrap (the same
+    resampled samples for both exponents, so that their correlation is kept)."""
+    in_k = (shell_k >= nu_window[0]) & (shell_k <= nu_window[1])
+    in_r = (radii >= eta_window[0]) & (radii <= eta_window[1])
+
+    def both(rows_k, rows_r):
+        return 2.0 - log_slope(shell_k[in_k], rows_k.mean(axis=0)[in_k]) - grid_fit(in_r, rows_r[:, :-1].mean(axis=0)[in_r])
+
+    rng = np.random.default_rng(seed)
+    s = len(vp_rows)
+    draws = []
+    for _ in range(resamples):
+        pick = rng.integers(0, s, s)
+        draws.append(both(per_shell_11[pick], vp_rows[pick]))
+    draws = np.array(draws)
+    draws = draws[np.isfinite(draws)]
+    tail = 100 * (1 - confidence) / 2
+    low, high = np.percentile(draws, [tail, 100 - tail]) if draws.size else (np.nan, np.nan)
+    return {"nu_plus_eta_grid": both(per_shell_11, vp_rows), "nu_plus_eta_grid_low": float(low),
+            "nu_plus_eta_grid_high": float(high)}
 
 
 def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], eta_window: tuple[float, float],
@@ -93,11 +123,21 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
 
     per_shell = c.per_sample_radial_shell
     common = dict(confidence=confidence, resamples=resamples)
+    model = GridVarianceModel(mean_length, n_max, radii)
+
+    def grid_fit(mask, y):
+        return grid_model_exponent(model, mask, y)
+
+    def fluctuation(rows):  # V_P^(k!=0): without the spread of the samples' mean pressures
+        return rows[:, :-1].mean(axis=0)
+
     fits = {
         "nu": bootstrap_exponent(c.shell_k, per_shell[:, 0, 0], lambda rows: rows.mean(axis=0), nu_window, **common),
         "nu_block": bootstrap_exponent(c.shell_k, per_shell, lambda rows: block_average(rows.mean(axis=0)),
                                        nu_window, **common),
         "eta": bootstrap_exponent(radii, vp_rows, vp_statistic, eta_window, **common),
+        "nu_variance": bootstrap_exponent(radii, vp_rows, fluctuation, eta_window, sign=1.0, estimator=grid_fit,
+                                          **common),
         "torque_alpha": bootstrap_exponent(c.shell_k, per_shell[:, 3, 3], lambda rows: rows.mean(axis=0),
                                            torque_window or nu_window, sign=1.0, **common),
     }
@@ -121,6 +161,8 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
         "C_pressure_block_shell": _var(shell, block_average(c.radial_shell), STRESS2, "mean of radial 11, 12, 21, 22"),
         "V_P": _var(radius, vp, pressure2, "pressure variance on circles, Eq. (eqvar)"),
         "V_P_error": _var(radius, vp_error, pressure2, "bootstrap standard deviation of V_P"),
+        "V_P_fluctuation": _var(radius, vp_rows[:, :-1].mean(axis=0), pressure2,
+                                "V_P without the spread of the samples' mean pressures (the k = 0 term)"),
         "V_P_truncation": _var(radius, truncation, "1", "outer-shell share of the k-sum (truncation bound)"),
         "pressure_transform": _var(("m", "r"), pressure_t, pressure2, "Eq. (transforms) of C_ring_11"),
         "torque_transform": _var(("m", "r"), torque_t, pressure2, "Eq. (transforms) of C_ring_44"),
@@ -140,6 +182,12 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     for name, fit in fits.items():
         attrs.update(_exponent_attrs(name, fit))
     attrs["nu_plus_eta"] = fits["nu"].value + fits["eta"].value
+    # eta on the grid: 2 - nu_V, the continuum exponent whose V_P, on this grid, is the one measured
+    nu_v = fits["nu_variance"]
+    attrs.update(eta_grid=2 - nu_v.value, eta_grid_low=2 - nu_v.high, eta_grid_high=2 - nu_v.low)
+    attrs.update(_nu_plus_eta_grid(c.shell_k, per_shell[:, 0, 0], nu_window, radii, vp_rows, eta_window,
+                                   grid_fit, confidence, resamples))
+    attrs["mean_pressure_variance"] = float(vp_rows[:, -1].var())
     for name in ("mu", "model", "protocol", "n_particles"):
         values_ = {ds.attrs.get(name) for ds in spectra}
         if len(values_) > 1:

@@ -2,7 +2,11 @@
 
 * nu from C_ring_11(k) ~ k^-nu at low k, and from the average of the 11, 12, 21, 22
   block as the paper does (Sec. IV.B);
-* eta from V_P(R) ~ R^-eta, Eq. (eqvar); nu = 2 - eta is the reported consistency check;
+* eta from V_P(R) ~ R^-eta, Eq. (eqvar), as a log slope (the paper's estimator, biased
+  on a finite grid), and as 2 - nu_V where nu_V fits the measured V_P^(k!=0) to the V_P
+  that C_ring_11 ~ k^-nu produces on the same grid and filter
+  (:class:`analysis.variance.GridVarianceModel`): unbiased for a power law, so that
+  nu + eta = 2 becomes a test;
 * the low-k exponent alpha of the torque autocorrelation C_ring_44 ~ k^alpha
   (hyperuniform when alpha > 0).
 
@@ -16,6 +20,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
 
 @dataclass(frozen=True)
@@ -35,18 +40,38 @@ def log_slope(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.polyfit(np.log(x), np.log(y), 1)[0])
 
 
+def grid_model_exponent(model: Callable[[float, np.ndarray], np.ndarray], inside: np.ndarray,
+                        y: np.ndarray, bounds: tuple[float, float] = (-1.0, 4.0)) -> float:
+    """The nu whose model curve ``model(nu, inside)`` (up to an amplitude) fits y best in
+    log space, least squares; NaN if any y <= 0."""
+    if np.any(y <= 0):
+        return float("nan")
+    log_y = np.log(y)
+
+    def cost(nu: float) -> float:
+        residual = log_y - np.log(model(nu, inside))
+        return float(np.sum((residual - residual.mean()) ** 2))
+
+    return float(minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 1e-6}).x)
+
+
 def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callable[[np.ndarray], np.ndarray],
                        window: tuple[float, float], sign: float = -1.0, confidence: float = 0.95,
-                       resamples: int = 1000, seed: int = 0) -> Exponent:
+                       resamples: int = 1000, seed: int = 0,
+                       estimator: Callable[[np.ndarray, np.ndarray], float] | None = None) -> Exponent:
     """Exponent sign * d log y / d log x with y = statistic(per_sample rows), per_sample
-    of shape (S, ...); the bootstrap redraws the S rows."""
+    of shape (S, ...); the bootstrap redraws the S rows.  ``estimator(inside, y_inside)``
+    replaces the log slope (e.g. a grid-model fit; ``sign`` then applies to its value)."""
     inside = (x >= window[0]) & (x <= window[1])
     if inside.sum() < 2:
         raise ValueError(f"fit window {window} holds {inside.sum()} points; need at least 2")
-    value = sign * log_slope(x[inside], statistic(per_sample)[inside])
+    if estimator is None:
+        def estimator(mask, y):
+            return log_slope(x[mask], y)
+    value = sign * estimator(inside, statistic(per_sample)[inside])
     rng = np.random.default_rng(seed)
     s = per_sample.shape[0]
-    draws = np.array([sign * log_slope(x[inside], statistic(per_sample[rng.integers(0, s, s)])[inside])
+    draws = np.array([sign * estimator(inside, statistic(per_sample[rng.integers(0, s, s)])[inside])
                       for _ in range(resamples)])
     draws = draws[np.isfinite(draws)]
     if draws.size == 0:

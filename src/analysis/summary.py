@@ -12,10 +12,14 @@ import xarray as xr
 from .outputs import write_csv, write_text
 
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
-                   "max_force_residual", "max_torque_residual", "n_contacts", "spectrum"]
+                   "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
+                   "n_contacts", "compression_cycles", "md_steps", "wall_seconds", "spectrum"]
 EXPONENT_COLUMNS = ["mu", "model", "protocol", "n_particles", "n_samples", "nu", "nu_low", "nu_high",
                     "nu_block", "nu_block_low", "nu_block_high", "eta", "eta_low", "eta_high",
-                    "torque_alpha", "torque_alpha_low", "torque_alpha_high", "nu_plus_eta", "condition", "ensemble"]
+                    "torque_alpha", "torque_alpha_low", "torque_alpha_high", "nu_plus_eta",
+                    "nu_variance", "nu_variance_low", "nu_variance_high", "eta_grid", "eta_grid_low", "eta_grid_high",
+                    "nu_plus_eta_grid", "nu_plus_eta_grid_low", "nu_plus_eta_grid_high", "mean_pressure_variance",
+                    "condition", "ensemble"]
 
 
 def _attrs(path: Path) -> tuple[dict, dict]:
@@ -32,7 +36,9 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
-                     "spectrum": spectrum})
+                     "spectrum": spectrum,
+                     **{name: attrs.get(name) for name in ("jamming_packing_fraction", "switch_packing_fraction",
+                                                          "compression_cycles", "md_steps", "wall_seconds")}})
     write_csv(rows, PACKING_COLUMNS, out)
 
 
@@ -95,7 +101,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         f"ν = {_interval(frictionless.attrs, 'nu')}; C̊₁₁(k_min)/C̊₁₁(k_mid) = {ratio:.2f} ± {err:.2f}")
     row("η ≈ 1 with friction (Fig. 6)", frictional, f"η = {_interval(frictional.attrs, 'eta')}")
     row("η ≈ 2 without friction (Fig. 7)", frictionless, f"η = {_interval(frictionless.attrs, 'eta')}")
-    row("ν = 2 − η (Sec. IV.C)", frictional, f"ν + η = {frictional.attrs['nu_plus_eta']:.2f}")
+    row("ν = 2 − η (Sec. IV.C)", frictional, f"ν + η = {frictional.attrs['nu_plus_eta']:.2f} (log slope of V_P); "
+        f"ν + η_grid = {_interval(frictional.attrs, 'nu_plus_eta_grid')} (η from the grid model, joint bootstrap)")
     ratio, err = _low_k_ratio(frictional, 3)
     row("torque hyperuniform: C̊₄₄ → 0 as k → 0 (Fig. 5b)", frictional,
         f"α = {_interval(frictional.attrs, 'torque_alpha')}; C̊₄₄(k_min)/C̊₄₄(k_mid) = {ratio:.2f} ± {err:.2f}")

@@ -13,6 +13,14 @@ so by Parseval, for the S samples s,
 exact but for the wavevectors beyond the computed grid; their share is estimated by
 ``truncation``: the outermost complete shell's contribution relative to the total, which
 bounds the neglected tail when it is small.
+
+The second term, the spread of the samples' mean pressures, is set by the protocol's
+target window (P within +-5 %), not by spatial correlations; exponents are fitted to the
+first, the fluctuation part V_P^(k!=0).  On a finite periodic grid that part is not a
+power law even when C_ring_11 is one: at R ~ L/4 the filter W(kR)^2 passes mostly
+wavevectors below the first shell 2 pi / L, which do not exist.  :class:`GridVarianceModel`
+is the V_P^(k!=0) that C_ring_11 = k^-nu produces on the very grid and filter of the
+data, so that fitting it cancels those finite-size effects.
 """
 
 from __future__ import annotations
@@ -23,6 +31,32 @@ import numpy as np
 from scipy.special import j1
 
 from .correlations import shell_index
+
+
+class GridVarianceModel:
+    """V_P^(k!=0)(R) of a power law C_ring_11(k) = k^-nu of unit amplitude on the grid
+    k = 2 pi n / L, complete shells |n| <= n_max, k = 0 excluded:
+
+        V(R; nu) = (1/L^2) sum_{k != 0} k^-nu W(kR)^2      [C = A <|sigma1|^2>, A = L^2]
+
+    Distinct |k| are summed once with their multiplicity, so one evaluation costs
+    n_R x (distinct |n|^2) operations."""
+
+    def __init__(self, box_length: float, n_max: int, radii: np.ndarray):
+        n = np.arange(-n_max, n_max + 1)
+        nx, ny = np.meshgrid(n, n, indexing="ij")
+        squares = (nx**2 + ny**2).ravel()
+        squares = squares[(np.rint(np.sqrt(squares)) <= n_max) & (squares > 0)]  # complete shells, k != 0
+        unique, counts = np.unique(squares, return_counts=True)
+        self.k = 2 * np.pi * np.sqrt(unique) / box_length
+        self.multiplicity = counts.astype(float) / box_length**2
+        self.radii = np.asarray(radii, dtype=float)
+        self.filter2 = disk_filter(self.radii[:, None] * self.k[None, :]) ** 2  # (n_R, distinct k)
+
+    def __call__(self, nu: float, mask: np.ndarray | None = None) -> np.ndarray:
+        """V(R; nu) at the model's radii (those selected by ``mask``)."""
+        filter2 = self.filter2 if mask is None else self.filter2[mask]
+        return filter2 @ (self.multiplicity * self.k ** (-nu))
 
 
 @dataclass(frozen=True)
