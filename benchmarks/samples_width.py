@@ -17,16 +17,18 @@ import xarray as xr
 
 from analysis.ensemble import ensemble_dataset
 from analysis.outputs import write_csv
+from analysis.windows import FitWindows
 
 COLUMNS = ["n_particles", "samples", "subsets", "nu_width", "nu_spread", "eta_width", "eta_spread",
            "nu_mean", "eta_mean"]
 
 
-def widths(spectra: list[xr.Dataset], counts: list[int], subsets: int, resamples: int, nu_window, eta_window,
-           radii: int) -> list[dict]:
+def widths(spectra: list[xr.Dataset], counts: list[int], subsets: int, resamples: int,
+           windows: FitWindows) -> list[dict]:
     rng = np.random.default_rng(1)
     length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
-    r = np.geomspace(1.0, length / 4, radii)
+    r = windows.radii(length)
+    nu_window, eta_window = windows.nu_window(length), windows.eta_window(length)
     rows = []
     for count in counts:
         if count > len(spectra):
@@ -52,8 +54,8 @@ def main(snakemake) -> None:
         with xr.open_dataset(path, engine="netcdf4") as ds:
             spectra.append(ds.load())
     p = snakemake.params
-    rows = widths(spectra, list(p.counts) + [len(spectra)], p.subsets, p.resamples, p.nu_window, p.eta_window,
-                  p.radii)
+    rows = widths(spectra, list(p.counts) + [len(spectra)], p.subsets, p.resamples,
+                  FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii))
     unique = {row["samples"]: row for row in rows}  # the full set may repeat a count
     write_csv(list(unique.values()), COLUMNS, Path(snakemake.output[0]))
 

@@ -33,6 +33,7 @@ import xarray as xr
 
 from analysis.ensemble import ensemble_dataset
 from analysis.outputs import save_figure, write_csv
+from analysis.windows import FitWindows
 
 COLUMNS = [
     "point", "x", "runs", "ok", "wall_s", "cpu_s", "peak_rss_mb", "md_steps",
@@ -64,7 +65,7 @@ def load_records(paths: list[Path]) -> list[dict]:
     return records
 
 
-def ensemble_numbers(records: list[dict], low_k_shells: int, nu_window, eta_window, radii: int) -> dict:
+def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows) -> dict:
     """Low-k C_ring_11, off-diagonal spread, nu and eta from the spectra of ``records``."""
     spectra = []
     for r in records:
@@ -73,8 +74,8 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, nu_window, eta_wind
     if len(spectra) < 3:
         return {}
     length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
-    ens = ensemble_dataset(spectra, tuple(nu_window), tuple(eta_window),
-                           radii=np.geomspace(1.0, length / 4, radii), resamples=400)
+    ens = ensemble_dataset(spectra, windows.nu_window(length), windows.eta_window(length),
+                           radii=windows.radii(length), resamples=400)
     c, e = ens["C_radial_shell"].values, ens["C_radial_shell_error"].values
     low = slice(0, low_k_shells)
     off = np.array([c[0, 2, 0], c[0, 3, 0], c[1, 2, 0], c[1, 3, 0]]).real
@@ -108,8 +109,7 @@ def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     for key in ("max_force_residual", "max_torque_residual", "divergence_residual", "radial_12_residual",
                 "radial_34_residual"):
         row[key] = float(np.max([r[key] for r in ok]))
-    row.update(ensemble_numbers(ok, settings["low_k_shells"], settings["nu_window"], settings["eta_window"],
-                                settings["radii"]))
+    row.update(ensemble_numbers(ok, settings["low_k_shells"], settings["windows"]))
     return row
 
 
@@ -231,8 +231,8 @@ def plot(rows: list[dict], sweep: str, stem: Path) -> None:
 def main(snakemake) -> None:
     records = load_records(snakemake.input.records)
     p = snakemake.params
-    settings = {"low_k_shells": p.low_k_shells, "nu_window": p.nu_window, "eta_window": p.eta_window,
-                "radii": p.radii}
+    settings = {"low_k_shells": p.low_k_shells,
+                "windows": FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii)}
     rows = sweep_rows(records, list(p.points), list(p.x), settings, compare=p.compare)
     write_csv(rows, COLUMNS, Path(snakemake.output.table))
     if p.compare:

@@ -17,8 +17,8 @@ sizes: [64]
 samples: 3
 analysis:
   n_max: 8
-  nu_window: [0.5, 5.0]
-  eta_window: [1.0, 1.8]
+  nu_shells: [1, 4]
+  eta_window_fraction: [0.14, 0.25]
   radii: 6
   field_cutoff: 1.0
   resamples: 100

@@ -17,8 +17,9 @@ sizes: [128, 256]
 samples: 10
 analysis:
   n_max: 16
-  nu_window: [0.4, 2.5]         # [1/length] lowest shells of the N = 256 cells (L ~ 14)
-  eta_window: [1.0, 3.5]        # [length] up to L/4
+  nu_shells: [1, 4]             # the lowest shells; at N = 256 (L ~ 14) they reach wavelengths
+                                # of ~4 diameters: these cells have no longer ones
+  eta_window_fraction: [0.07, 0.25]  # R in [1.0, 3.5] at N = 256
   radii: 12
   field_cutoff: 1.5
   resamples: 1000

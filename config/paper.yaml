@@ -18,8 +18,8 @@ mpi_ranks: 16
 analysis:
   n_max: 128
   tolerance: 1.0e-12
-  nu_window: [0.06, 1.0]
-  eta_window: [3.0, 25.0]
+  nu_shells: [1, 16]            # k in [2 pi/L, ~1] at L ~ 106: the paper's window
+  eta_window_fraction: [0.028, 0.236]  # R in [3, 25] at L ~ 106
   radii: 20
   field_cutoff: 2.0
   resamples: 1000

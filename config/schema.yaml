@@ -64,22 +64,22 @@ properties:
         exclusiveMinimum: 0
         exclusiveMaximum: 1
         default: 1.0e-12
-      nu_window:
-        description: "[k_lo, k_hi] in 1/length: fit window of C_11 ~ k^-nu"
+      nu_shells:
+        description: "[first, last] shell round(|n|), k = 2 pi n / L, of the fits C_ring_11 ~ k^-nu and C_ring_44 ~ k^alpha (relative to the cell: the same for every N)"
         type: array
-        items: {type: number, exclusiveMinimum: 0}
+        items: {type: integer, minimum: 1}
         minItems: 2
         maxItems: 2
-        default: [0.1, 1.5]
-      eta_window:
-        description: "[R_lo, R_hi] in length: fit window of V_P ~ R^-eta"
+        default: [1, 8]
+      eta_window_fraction:
+        description: "[R_lo / L, R_hi / L]: fit window of V_P ~ R^-eta in units of the cell side L"
         type: array
-        items: {type: number, exclusiveMinimum: 0}
+        items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
         minItems: 2
         maxItems: 2
-        default: [2.0, 8.0]
+        default: [0.03, 0.25]
       radii:
-        description: "number of circle radii for V_P, log-spaced from 1 to L/4"
+        description: "number of circle radii for V_P, log-spaced from min(1, R_lo) to max(L/4, R_hi)"
         type: integer
         minimum: 4
         default: 16

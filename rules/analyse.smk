@@ -26,8 +26,8 @@ rule ensemble:
     output:
         "results/ensembles/{condition}/N{n}.nc",
     params:
-        nu_window=" ".join(map(str, ANALYSIS["nu_window"])),
-        eta_window=" ".join(map(str, ANALYSIS["eta_window"])),
+        nu_shells=" ".join(map(str, ANALYSIS["nu_shells"])),
+        eta_window=" ".join(map(str, ANALYSIS["eta_window_fraction"])),
         radii=ANALYSIS["radii"],
         confidence=ANALYSIS["confidence"],
         resamples=ANALYSIS["resamples"],
@@ -38,6 +38,6 @@ rule ensemble:
     conda:
         STUDY_ENV
     shell:
-        "python -m analysis.ensemble {input} --out {output} --nu-window {params.nu_window} "
-        "--eta-window {params.eta_window} --n-radii {params.radii} --confidence {params.confidence} "
+        "python -m analysis.ensemble {input} --out {output} --nu-shells {params.nu_shells} "
+        "--eta-window-fraction {params.eta_window} --n-radii {params.radii} --confidence {params.confidence} "
         "--resamples {params.resamples} > {log} 2>&1"

@@ -116,8 +116,8 @@ rule bench_sweep:
         points=lambda w: list(SWEEPS[w.sweep]),
         x=lambda w: SWEEP_X[w.sweep],
         low_k_shells=BENCH["low_k_shells"],
-        nu_window=ANALYSIS["nu_window"],
-        eta_window=ANALYSIS["eta_window"],
+        nu_shells=ANALYSIS["nu_shells"],
+        eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
         compare=lambda w: w.sweep not in NO_REFERENCE,
     conda:
@@ -219,8 +219,8 @@ rule bench_samples:
         counts=BENCH["samples"]["counts"],
         subsets=BENCH["samples"]["subsets"],
         resamples=BENCH["samples"]["resamples"],
-        nu_window=ANALYSIS["nu_window"],
-        eta_window=ANALYSIS["eta_window"],
+        nu_shells=ANALYSIS["nu_shells"],
+        eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
     conda:
         STUDY_ENV

@@ -68,6 +68,19 @@ def check_engine_section():
                          "protocol), not in the engine section")
 
 
+def check_fit_windows():
+    """Bad or empty fit windows stop the workflow here, naming the key (analysis.windows)."""
+    from analysis.windows import FitWindows, estimated_box_length, window_problems
+
+    windows = FitWindows(tuple(ANALYSIS["nu_shells"]), tuple(ANALYSIS["eta_window_fraction"]), ANALYSIS["radii"])
+    engine = next(iter(ENGINE.values()))
+    for n in SIZES:
+        length = estimated_box_length(n, engine["radius_small"], engine["radius_large"])
+        problems = window_problems(windows, ANALYSIS["n_max"], length)
+        if problems:
+            raise ValueError(f"config (N = {n}): " + "; ".join(problems))
+
+
 check_engine_section()
 ENGINE = {name: condition_engine(name) for name in CONDITIONS}
 
@@ -79,6 +92,7 @@ def plugin_digest():
 
 
 PLUGIN_DIGEST = plugin_digest()
+check_fit_windows()
 
 
 def engine_settings(wildcards):

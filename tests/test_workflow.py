@@ -109,6 +109,23 @@ def test_bad_engine_section_fails_before_any_job(project, engine, message):
     assert not (project / "results").exists()
 
 
+@pytest.mark.parametrize("analysis,message", [
+    ("{nu_shells: [4, 2]}", "analysis.nu_shells = [4, 2]"),
+    ("{n_max: 8, nu_shells: [1, 12]}", "exceeds n_max = 8"),
+    ("{eta_window_fraction: [0.2, 0.1]}", "analysis.eta_window_fraction = [0.2, 0.1]"),
+])
+def test_bad_fit_windows_fail_before_any_job(project, analysis, message):
+    import yaml
+
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["analysis"] = yaml.safe_load(analysis)
+    (project / "bad_windows.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "--configfile", "bad_windows.yaml", check=False)
+    assert result.returncode != 0
+    assert message in result.stdout + result.stderr
+    assert not (project / "results").exists()
+
+
 def test_slurm_profile_is_accepted(project):
     result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--profile", "profiles/slurm")
     assert "fig1_fields" in result.stdout

@@ -1,8 +1,12 @@
 """Per-condition ensemble dataset: correlation matrices, V_P(R), exponents, transforms.
 
     python -m analysis.ensemble SPECTRUM.nc [SPECTRUM.nc ...] --out ENSEMBLE.nc \\
-        --nu-window K_LO K_HI --eta-window R_LO R_HI [--torque-window K_LO K_HI] \\
+        (--nu-shells LO HI | --nu-window K_LO K_HI) \\
+        (--eta-window-fraction F_LO F_HI | --eta-window R_LO R_HI) [--torque-window K_LO K_HI] \\
         [--radii R1 R2 ... | --n-radii 16] [--confidence 0.95] [--resamples 1000]
+
+Windows relative to the cell (shells, fractions of L; ``analysis.windows``) are what the
+workflow passes; absolute ones (1/length, length) are for use by hand.
 
 All spectra of an ensemble share n_max.  Their cells differ slightly (the packing
 fraction at the target pressure varies between samples); matrices are averaged on the
@@ -51,6 +55,7 @@ from .spectrum import COMPONENTS
 from .spectrum_file import complex_values
 from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
+from .windows import FitWindows
 
 STRESS2 = "(force/length)^2 length^2"  # C = A <sigma sigma*>: stress^2 x area
 
@@ -201,12 +206,17 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("spectra", type=Path, nargs="+")
     parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--nu-window", type=float, nargs=2, required=True, metavar=("K_LO", "K_HI"))
-    parser.add_argument("--eta-window", type=float, nargs=2, required=True, metavar=("R_LO", "R_HI"))
+    nu = parser.add_mutually_exclusive_group(required=True)
+    nu.add_argument("--nu-shells", type=int, nargs=2, metavar=("LO", "HI"), help="first and last shell of the nu fit")
+    nu.add_argument("--nu-window", type=float, nargs=2, metavar=("K_LO", "K_HI"), help="[1/length]")
+    eta = parser.add_mutually_exclusive_group(required=True)
+    eta.add_argument("--eta-window-fraction", type=float, nargs=2, metavar=("F_LO", "F_HI"), help="R / L")
+    eta.add_argument("--eta-window", type=float, nargs=2, metavar=("R_LO", "R_HI"), help="[length]")
     parser.add_argument("--torque-window", type=float, nargs=2, metavar=("K_LO", "K_HI"))
     radii = parser.add_mutually_exclusive_group()
     radii.add_argument("--radii", type=float, nargs="+", help="circle radii for V_P [length]")
-    radii.add_argument("--n-radii", type=int, help="this many radii, log-spaced from 1 to L/4 (default 16)")
+    radii.add_argument("--n-radii", type=int, default=16,
+                       help="this many radii, log-spaced from min(1, R_lo) to max(L/4, R_hi) (default 16)")
     parser.add_argument("--confidence", type=float, default=0.95)
     parser.add_argument("--resamples", type=int, default=1000)
     args = parser.parse_args(argv)
@@ -215,13 +225,24 @@ def main(argv: list[str] | None = None) -> int:
         for path in args.spectra:
             with xr.open_dataset(path, engine="netcdf4") as ds:
                 spectra.append(ds.load())
-        radii_values = np.array(args.radii) if args.radii else None
-        if args.n_radii:
-            length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
-            radii_values = np.geomspace(1.0, length / 4, args.n_radii)
-        result = ensemble_dataset(spectra, tuple(args.nu_window), tuple(args.eta_window),
+        length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
+        windows = FitWindows(tuple(args.nu_shells or (1, 2)), tuple(args.eta_window_fraction or (0.1, 0.2)),
+                             args.n_radii)
+        nu_window = windows.nu_window(length) if args.nu_shells else tuple(args.nu_window)
+        eta_window = windows.eta_window(length) if args.eta_window_fraction else tuple(args.eta_window)
+        if args.radii:
+            radii_values = np.array(args.radii)
+        elif args.eta_window_fraction:
+            radii_values = windows.radii(length)
+        else:
+            radii_values = np.geomspace(min(1.0, eta_window[0]), max(length / 4, eta_window[1]), args.n_radii)
+        result = ensemble_dataset(spectra, nu_window, eta_window,
                                   tuple(args.torque_window) if args.torque_window else None,
                                   radii_values, args.confidence, args.resamples)
+        if args.nu_shells:
+            result.attrs["nu_shells"] = list(args.nu_shells)
+        if args.eta_window_fraction:
+            result.attrs["eta_window_fraction"] = list(args.eta_window_fraction)
         write_atomically(result, args.out)
         a = result.attrs
         print(f"wrote {args.out}: {a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "

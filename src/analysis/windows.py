@@ -1,0 +1,70 @@
+"""Fit windows relative to the cell, so that one study config serves every N.
+
+* the nu window (C_ring_11 ~ k^-nu, and the torque exponent) is a range of shells,
+  round(|n|) = lo..hi with k = 2 pi n / L;
+* the eta window (V_P ~ R^-eta) is a range of circle radii in units of the cell side L;
+* V_P is evaluated at ``n_radii`` radii log-spaced from min(1, lo L) to max(L/4, hi L)
+  (lengths in the study's unit, the radii's).
+
+:func:`window_problems` names every key of a bad or empty window before any job runs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+MIN_SHELLS = 2  # a slope needs two shells
+MIN_RADII = 3  # and V_P at least three radii inside its window
+
+
+@dataclass(frozen=True)
+class FitWindows:
+    nu_shells: tuple[int, int]  # first and last shell of the nu fit (inclusive)
+    eta_fraction: tuple[float, float]  # R_lo / L, R_hi / L of the eta fit
+    n_radii: int  # radii at which V_P is evaluated
+
+    def nu_window(self, box_length: float) -> tuple[float, float]:
+        """[k_lo, k_hi] in 1/length holding exactly the shells lo..hi."""
+        lo, hi = self.nu_shells
+        return (2 * math.pi * (lo - 0.5) / box_length, 2 * math.pi * (hi + 0.5) / box_length)
+
+    def eta_window(self, box_length: float) -> tuple[float, float]:
+        """[R_lo, R_hi] in length."""
+        return (self.eta_fraction[0] * box_length, self.eta_fraction[1] * box_length)
+
+    def radii(self, box_length: float) -> np.ndarray:
+        lo, hi = self.eta_window(box_length)
+        return np.geomspace(min(1.0, lo), max(box_length / 4, hi), self.n_radii)
+
+
+def window_problems(windows: FitWindows, n_max: int, box_length: float) -> list[str]:
+    """What is wrong with ``windows`` for spectra up to shell ``n_max`` of a cell of side
+    ``box_length`` (empty: nothing), each naming its config key."""
+    problems = []
+    lo, hi = windows.nu_shells
+    if not 1 <= lo <= hi - (MIN_SHELLS - 1):
+        problems.append(f"analysis.nu_shells = [{lo}, {hi}]: need 1 <= first shell < last shell")
+    if hi > n_max:
+        problems.append(f"analysis.nu_shells = [{lo}, {hi}]: the last shell exceeds n_max = {n_max}")
+    f_lo, f_hi = windows.eta_fraction
+    if not 0 < f_lo < f_hi <= 0.5:
+        problems.append(f"analysis.eta_window_fraction = [{f_lo}, {f_hi}]: need 0 < R_lo/L < R_hi/L <= 0.5 "
+                        "(a circle must fit in the cell)")
+    else:
+        radii = windows.radii(box_length)
+        r_lo, r_hi = windows.eta_window(box_length)
+        inside = int(np.sum((radii >= r_lo) & (radii <= r_hi)))
+        if inside < MIN_RADII:
+            problems.append(f"analysis.eta_window_fraction = [{f_lo}, {f_hi}]: holds {inside} of the "
+                            f"{windows.n_radii} radii (analysis.radii) at L = {box_length:.3g}; need {MIN_RADII}")
+    return problems
+
+
+def estimated_box_length(n_particles: int, radius_small: float, radius_large: float,
+                         packing_fraction: float = 0.82) -> float:
+    """Cell side of N bidisperse disks (half small) at a typical jammed packing fraction."""
+    area = math.pi * n_particles * 0.5 * (radius_small**2 + radius_large**2)
+    return math.sqrt(area / packing_fraction)
