@@ -12,6 +12,10 @@ min_version("9.0")
 import os
 import sys
 
+# Jobs call a bare `python` (with --sdm conda, the env's); without conda it is the
+# interpreter running Snakemake, so `.venv/bin/snakemake` works without ./study.sh too.
+os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
+
 # The default study unless the command line names its own: a --configfile is a complete
 # study (engine settings from config/engine.yaml, nothing inherited from config.yaml).
 if not workflow.overwrite_configfiles:

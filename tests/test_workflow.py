@@ -126,6 +126,18 @@ def test_bad_fit_windows_fail_before_any_job(project, analysis, message):
     assert not (project / "results").exists()
 
 
+def test_jobs_run_without_the_venv_on_the_path(project):
+    """`.venv/bin/snakemake` alone (not through ./study.sh): the jobs' bare `python` is the
+    interpreter running Snakemake."""
+    target = "results/packings/frictional_A/N64/seed1.nc"
+    env = {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/tmp")}
+    result = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", target, "--configfile",
+                             "config/ci.yaml"], cwd=project, env=env, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    assert (project / target).exists()
+    shutil.rmtree(project / "results")
+
+
 def test_slurm_profile_is_accepted(project):
     result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--profile", "profiles/slurm")
     assert "fig1_fields" in result.stdout

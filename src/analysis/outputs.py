@@ -6,15 +6,9 @@ from __future__ import annotations
 
 import csv
 import os
-import tempfile
 from pathlib import Path
 
-
-def _temporary_beside(out: Path, suffix: str = ".tmp") -> Path:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
-    os.close(fd)
-    return Path(tmp)
+from engine.atomic import temporary_beside as _temporary_beside
 
 
 def write_csv(rows: list[dict], columns: list[str], out: Path) -> None:

@@ -8,7 +8,6 @@ once, with contact_i < contact_j.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +15,7 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
+from .atomic import temporary_beside
 from .params import EngineParameters
 from .state import PackingResult, StageRecord
 
@@ -122,9 +122,7 @@ def write_atomically(dataset: xr.Dataset, path: Path) -> None:
     """Write to a temporary file in the same folder and rename it into place, so that a
     reader (or a resumed workflow) never sees a half-written packing."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = temporary_beside(path)
     try:
         dataset.to_netcdf(tmp, engine="netcdf4")
         os.replace(tmp, path)
