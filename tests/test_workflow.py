@@ -171,6 +171,8 @@ def test_ci_study_end_to_end(project):
     for path in OUTPUTS:
         assert (project / path).stat().st_size > 0, path
     assert len(list((project / "results" / "packings").rglob("*.nc"))) == 12
+    claims = (project / "results" / "summary" / "claims.md").read_text()
+    assert claims.count("| **") >= 12 and "The paper's anomaly" in claims
     # nothing to do a second time
     again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
     assert "Nothing to be done" in again.stdout + again.stderr

@@ -6,10 +6,10 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
-import numpy as np
 import xarray as xr
 
 from .outputs import write_csv, write_text
+from .verdicts import CONTRADICTED, SUPPORTED, UNDECIDED, identity_violations, paper_verdicts
 
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
                    "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
@@ -53,21 +53,9 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     write_csv(rows, EXPONENT_COLUMNS, out)
 
 
-def _interval(attrs: dict, name: str) -> str:
-    return f"{attrs[name]:.2f} [{attrs[name + '_low']:.2f}, {attrs[name + '_high']:.2f}]"
-
-
-def _low_k_ratio(ds: xr.Dataset, a: int) -> tuple[float, float]:
-    """C_ring_aa at the lowest shell over its value at the middle shell, with an error."""
-    c = ds["C_radial_shell"].values[a, a]
-    e = ds["C_radial_shell_error"].values[a, a]
-    mid = len(c) // 2
-    ratio = c[0] / c[mid]
-    return float(ratio), float(abs(ratio) * np.hypot(e[0] / c[0], e[mid] / c[mid]))
-
-
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float) -> None:
-    """The paper's claims beside the measured numbers, for the largest size of each role.
+    """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
+    for the largest size of each role, then the numerical checks of Eq. (mech).
 
     ``ensembles``: condition name -> ensemble file; ``roles``: frictional, frictional_B,
     frictionless, switch -> condition name."""
@@ -75,50 +63,41 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     for condition, path in ensembles.items():
         with xr.open_dataset(path, engine="netcdf4") as ds:
             data[condition] = ds.load()
-    frictional, model_b = data[roles["frictional"]], data[roles["frictional_B"]]
-    frictionless, switch = data[roles["frictionless"]], data[roles["switch"]]
+    by_role = {role: data[condition] for role, condition in roles.items()}
+    frictional = by_role["frictional"]
+    shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
+    verdicts = paper_verdicts(*(dict(by_role[r].attrs) for r in ("frictional", "frictional_B", "frictionless",
+                                                                   "switch")), shells, confidence)
+    counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED)}
+    anomaly = verdicts[0].verdict
+    sizes = sorted({int(ds.attrs["n_particles"]) for ds in by_role.values()})
+    samples = sorted({int(ds.attrs["n_samples"]) for ds in by_role.values()})
     pct = f"{100 * confidence:.0f}%"
     lines = [
-        "# The paper's claims beside this run",
+        "# The paper's claims, with verdicts",
         "",
-        f"Intervals are {pct} bootstrap intervals over samples. N and the number of samples are those of the",
-        "ensembles used; with small N and few samples the intervals are wide and a claim can be neither",
-        "confirmed nor refuted. ν: C̊₁₁(k) ~ k^-ν at low k; η: V_P(R) ~ R^-η; α: C̊₄₄(k) ~ k^α.",
+        f"At N = {', '.join(map(str, sizes))} with {', '.join(map(str, samples))} samples per condition: "
+        f"{counts[SUPPORTED]} supported, {counts[CONTRADICTED]} contradicted, {counts[UNDECIDED]} undecided. "
+        f"The paper's anomaly (ν > 0 for μ = 1, model A) is **{anomaly}** here.",
         "",
-        "| claim (paper) | condition | N | samples | measured |",
+        f"Intervals are {pct} bootstrap intervals over samples; how each verdict is decided: docs/verdicts.md. "
+        "ν: C̊₁₁(k) ~ k^-ν over the ν window (ν_block: the 11, 12, 21, 22 block, as the paper fits); "
+        "η_grid: V_P(R) fitted by the V_P a power law gives on the same grid (docs/analysis-files.md); "
+        "α: C̊₄₄(k) ~ k^α. A verdict holds for this N, these windows and this compression rate; "
+        "'undecided' means: not at this N and sample count. The paper's claims are about N = 16000 "
+        "and its slow compression.",
+        "",
+        "| claim (paper) | measured | test | verdict | reason |",
         "|---|---|---|---|---|",
     ]
-
-    def row(claim, ds, measured):
-        lines.append(f"| {claim} | {ds.attrs.get('mu')}, {ds.attrs.get('model')}, {ds.attrs.get('protocol')} "
-                     f"| {ds.attrs.get('n_particles')} | {ds.attrs['n_samples']} | {measured} |")
-
-    row("ν ≈ 1 for μ = 1, model A (Sec. IV.B)", frictional, f"ν = {_interval(frictional.attrs, 'nu')}; "
-        f"pressure block: {_interval(frictional.attrs, 'nu_block')}")
-    row("ν ≈ 1 for μ = 1, model B", model_b, f"ν = {_interval(model_b.attrs, 'nu')}")
-    ratio, err = _low_k_ratio(frictionless, 0)
-    row("C̊₁₁ finite as k → 0 for μ = 0 (ν ≈ 0)", frictionless,
-        f"ν = {_interval(frictionless.attrs, 'nu')}; C̊₁₁(k_min)/C̊₁₁(k_mid) = {ratio:.2f} ± {err:.2f}")
-    row("η ≈ 1 with friction (Fig. 6)", frictional, f"η = {_interval(frictional.attrs, 'eta')}")
-    row("η ≈ 2 without friction (Fig. 7)", frictionless, f"η = {_interval(frictionless.attrs, 'eta')}")
-    row("ν = 2 − η (Sec. IV.C)", frictional, f"ν + η = {frictional.attrs['nu_plus_eta']:.2f} (log slope of V_P); "
-        f"ν + η_grid = {_interval(frictional.attrs, 'nu_plus_eta_grid')} (η from the grid model, joint bootstrap)")
-    ratio, err = _low_k_ratio(frictional, 3)
-    row("torque hyperuniform: C̊₄₄ → 0 as k → 0 (Fig. 5b)", frictional,
-        f"α = {_interval(frictional.attrs, 'torque_alpha')}; C̊₄₄(k_min)/C̊₄₄(k_mid) = {ratio:.2f} ± {err:.2f}")
-    row("switch protocol: normal pressure fluctuations (Fig. 9)", switch,
-        f"ν = {_interval(switch.attrs, 'nu')}; η = {_interval(switch.attrs, 'eta')}")
-    c = frictional["C_radial_shell"].values
-    e = frictional["C_radial_shell_error"].values
-    off = [(0, 2), (0, 3), (1, 2), (1, 3)]
-    worst = max(float(np.max(np.abs(c[a, b]) / np.maximum(e[a, b], 1e-300))) for a, b in off)
-    scale = float(np.max(np.abs(c[0, 0])))
-    largest = max(float(np.max(np.abs(c[a, b]))) for a, b in off) / scale
-    row("block structure of Eq. (axial3): off-diagonal blocks vanish", frictional,
-        f"max |C̊₁₃, C̊₁₄, C̊₂₃, C̊₂₄| = {largest:.3f} of max C̊₁₁; largest shell value {worst:.1f} standard errors from 0")
-    diag = np.max(np.abs(c[0, 0] - c[1, 1]) / np.hypot(e[0, 0], e[1, 1]))
-    row("C̊₁₁ = C̊₁₂ = C̊₂₂ and C̊₃₃ = C̊₃₄ = C̊₄₄ (Eq. axial3)", frictional,
-        f"largest |C̊₁₁ − C̊₂₂| over its standard error: {diag:.1f}")
+    lines += [f"| {v.claim} | {v.statistic} | {v.test} | **{v.verdict}** | {v.reason} |" for v in verdicts]
+    lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",
+              "Largest relative difference over shells of the shell-averaged radial entries.", "",
+              "| condition | N | C̊₁₁ vs C̊₂₂ | C̊₁₁ vs C̊₁₂ | C̊₃₃ vs C̊₄₄ |", "|---|---|---|---|---|"]
+    for role, ds in by_role.items():
+        checks = identity_violations(ds["C_radial_shell"].values)
+        lines.append(f"| {roles[role]} ({role}) | {ds.attrs.get('n_particles')} | {checks['C11 vs C22']:.2g} | "
+                     f"{checks['C11 vs C12']:.2g} | {checks['C33 vs C44']:.2g} |")
     write_text(lines, out)
 
 

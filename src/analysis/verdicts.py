@@ -1,0 +1,142 @@
+"""Verdicts on the paper's claims: for each claim, the statistic measured, the test that
+decides it, and a verdict — supported, contradicted, or undecided at this N and sample
+count — with the reason.  The rules are in ``docs/verdicts.md``.
+
+Inputs are ensemble files' attributes and shell arrays (``analysis.ensemble``); all
+intervals are the ensembles' bootstrap intervals at their confidence level.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import norm
+
+SUPPORTED, CONTRADICTED, UNDECIDED = "supported", "contradicted", "undecided"
+# the smallest anomaly worth the name: half the paper's nu = 1 (and eta = 2 - nu)
+SMALLEST_ANOMALY = 0.5
+
+
+@dataclass(frozen=True)
+class Verdict:
+    claim: str  # the paper's claim and where it is made
+    statistic: str  # what was measured, with its interval
+    test: str  # the rule that decides
+    verdict: str  # SUPPORTED, CONTRADICTED or UNDECIDED
+    reason: str
+
+
+def _interval(attrs: dict, name: str) -> tuple[float, float, float]:
+    return float(attrs[name]), float(attrs[f"{name}_low"]), float(attrs[f"{name}_high"])
+
+
+def _text(name: str, value: float, low: float, high: float) -> str:
+    return f"{name} = {value:.2f} [{low:.2f}, {high:.2f}]"
+
+
+def anomalous_pressure(attrs: dict, label: str) -> Verdict:
+    """nu > 0 for mu = 1 (Sec. IV.B), from the 11, 12, 21, 22 block as the paper fits."""
+    value, low, high = _interval(attrs, "nu_block")
+    test = f"interval above 0: supported; below {SMALLEST_ANOMALY}: contradicted"
+    if low > 0:
+        return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
+                       SUPPORTED, "the interval excludes ν ≤ 0")
+    if high < SMALLEST_ANOMALY:
+        return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
+                       CONTRADICTED, f"the interval excludes any ν ≥ {SMALLEST_ANOMALY}")
+    return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
+                   UNDECIDED, "the interval holds both 0 and anomalous values")
+
+
+def exponent_near(attrs: dict, name: str, symbol: str, expected: float, claim: str) -> Verdict:
+    """The exponent ``name`` is ``expected``: its interval holds it (supported) or not."""
+    value, low, high = _interval(attrs, name)
+    test = f"interval holds {expected:g}: supported; excludes it: contradicted"
+    if low <= expected <= high:
+        width = high - low
+        if width > 2 * SMALLEST_ANOMALY:
+            return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED,
+                           f"the interval holds {expected:g} but is {width:.2f} wide: too wide to tell")
+        return Verdict(claim, _text(symbol, value, low, high), test, SUPPORTED, f"the interval holds {expected:g}")
+    return Verdict(claim, _text(symbol, value, low, high), test, CONTRADICTED, f"the interval excludes {expected:g}")
+
+
+def positive_exponent(attrs: dict, name: str, symbol: str, claim: str) -> Verdict:
+    value, low, high = _interval(attrs, name)
+    test = "interval above 0: supported; below 0: contradicted"
+    if low > 0:
+        return Verdict(claim, _text(symbol, value, low, high), test, SUPPORTED, "the interval excludes α ≤ 0")
+    if high < 0:
+        return Verdict(claim, _text(symbol, value, low, high), test, CONTRADICTED, "the interval excludes α ≥ 0")
+    return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED, "the interval holds 0")
+
+
+def difference(first: dict, second: dict, name: str, symbol: str, claim: str, expected_sign: float) -> Verdict:
+    """first - second of two independent ensembles, with the intervals' half-widths combined
+    in quadrature (normal approximation); the claim is that it has ``expected_sign``."""
+    a, a_lo, a_hi = _interval(first, name)
+    b, b_lo, b_hi = _interval(second, name)
+    delta = a - b
+    half = float(np.hypot((a_hi - a_lo) / 2, (b_hi - b_lo) / 2))
+    low, high = delta - half, delta + half
+    statistic = _text(f"Δ{symbol}", delta, low, high) + " (independent ensembles)"
+    test = "interval of the difference on the claimed side of 0: supported; on the other: contradicted"
+    if low * high > 0 and np.sign(delta) == np.sign(expected_sign):
+        return Verdict(claim, statistic, test, SUPPORTED, "the difference excludes 0, with the claimed sign")
+    if low * high > 0:
+        return Verdict(claim, statistic, test, CONTRADICTED, "the difference excludes 0, with the other sign")
+    return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
+
+
+def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) -> Verdict:
+    """Eq. (axial3): the 13, 14, 23, 24 radial entries vanish at every shell.  Bonferroni:
+    the largest |z| of the 4 x n_shell entries against the two-sided normal quantile at
+    (1 - confidence) / (2 m)."""
+    pairs = [(0, 2), (0, 3), (1, 2), (1, 3)]
+    z = np.concatenate([np.abs(c[a, b].real) / np.maximum(e[a, b].real, 1e-300) for a, b in pairs])
+    m = z.size
+    threshold = float(norm.ppf(1 - (1 - confidence) / (2 * m)))
+    statistic = f"max |z| = {z.max():.2f} over {m} entries (13, 14, 23, 24 × shells)"
+    test = f"Bonferroni: max |z| below {threshold:.2f} (two-sided, family-wise {100 * (1 - confidence):.0f} %)"
+    if z.max() < threshold:
+        return Verdict("off-diagonal blocks vanish (Eq. axial3, Fig. 4)", statistic, test, SUPPORTED,
+                       "no entry differs from 0 beyond the family-wise threshold")
+    return Verdict("off-diagonal blocks vanish (Eq. axial3, Fig. 4)", statistic, test, CONTRADICTED,
+                   f"{int(np.sum(z >= threshold))} entries exceed the threshold")
+
+
+def identity_violations(c: np.ndarray) -> dict[str, float]:
+    """Numerical checks of Eq. (mech), which hold in every balanced sample (not claims):
+    the largest relative differences among C̊₁₁, C̊₁₂, C̊₂₂ and between C̊₃₃, C̊₄₄, over shells.
+    The torque entries are compared relative to the larger of the two, or to C̊₁₁ where
+    both are at round-off (mu = 0: no torques)."""
+    c = c.real
+    scale_p = np.maximum(np.abs(c[0, 0]), 1e-300)
+    scale_t = np.maximum(np.maximum(np.abs(c[2, 2]), np.abs(c[3, 3])), 1e-12 * scale_p)
+    return {"C11 vs C22": float(np.max(np.abs(c[0, 0] - c[1, 1]) / scale_p)),
+            "C11 vs C12": float(np.max(np.abs(c[0, 0] - c[0, 1]) / scale_p)),
+            "C33 vs C44": float(np.max(np.abs(c[2, 2] - c[3, 3]) / scale_t))}
+
+
+def paper_verdicts(frictional: dict, model_b: dict, frictionless: dict, switch: dict,
+                   shells: tuple[np.ndarray, np.ndarray], confidence: float) -> list[Verdict]:
+    """Every claim of the paper the study tests, in the paper's order; the dicts are the
+    ensembles' attributes, ``shells`` the frictional ensemble's C_radial_shell and error."""
+    return [
+        anomalous_pressure(frictional, "μ = 1, model A"),
+        anomalous_pressure(model_b, "μ = 1, model B"),
+        exponent_near(frictional, "nu_block", "ν_block", 1.0, "ν ≈ 1 for μ = 1, model A (Sec. IV.B)"),
+        exponent_near(model_b, "nu_block", "ν_block", 1.0, "ν ≈ 1 for μ = 1, model B (Fig. 5a)"),
+        exponent_near(frictionless, "nu", "ν", 0.0, "C̊₁₁ finite as k → 0 for μ = 0 (ν = 0 at the lowest shells)"),
+        exponent_near(frictional, "eta_grid", "η_grid", 1.0, "η ≈ 1 with friction (Fig. 6)"),
+        exponent_near(frictionless, "eta_grid", "η_grid", 2.0, "η ≈ 2 without friction (Fig. 7)"),
+        difference(frictional, frictionless, "eta_grid", "η_grid", "η lower with friction than without (Figs. 6, 7)",
+                   -1.0),
+        exponent_near(frictional, "nu_plus_eta_grid", "ν + η_grid", 2.0, "ν = 2 − η, μ = 1 (Sec. IV.B)"),
+        positive_exponent(frictional, "torque_alpha", "α", "torque hyperuniform: C̊₄₄ ~ k^α, α > 0 (Fig. 5b)"),
+        difference(switch, frictional, "nu_block", "ν_block",
+                   "the friction switch removes the anomaly: ν(switch) < ν(standard) (Sec. IV.C, Fig. 9)", -1.0),
+        exponent_near(switch, "nu_block", "ν_block", 0.0, "friction switch: normal pressure fluctuations (Fig. 9)"),
+        off_diagonal_blocks_vanish(shells[0], shells[1], confidence),
+    ]

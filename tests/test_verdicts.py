@@ -1,0 +1,71 @@
+"""The verdict rules of docs/verdicts.md on synthetic intervals of known answer."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from analysis.verdicts import (
+    CONTRADICTED,
+    SUPPORTED,
+    UNDECIDED,
+    anomalous_pressure,
+    difference,
+    exponent_near,
+    identity_violations,
+    off_diagonal_blocks_vanish,
+    positive_exponent,
+)
+
+
+def attrs(name: str, value: float, low: float, high: float) -> dict:
+    return {name: value, f"{name}_low": low, f"{name}_high": high}
+
+
+@pytest.mark.parametrize("interval,verdict", [
+    ((1.0, 0.6, 1.4), SUPPORTED), ((0.1, -0.2, 0.4), CONTRADICTED), ((0.3, -0.2, 0.9), UNDECIDED),
+])
+def test_anomaly(interval, verdict):
+    assert anomalous_pressure(attrs("nu_block", *interval), "A").verdict == verdict
+
+
+@pytest.mark.parametrize("interval,verdict", [
+    ((1.0, 0.7, 1.3), SUPPORTED), ((0.2, 0.0, 0.5), CONTRADICTED), ((1.0, 0.2, 1.9), UNDECIDED),
+])
+def test_exponent_near(interval, verdict):
+    assert exponent_near(attrs("nu", *interval), "nu", "ν", 1.0, "claim").verdict == verdict
+
+
+@pytest.mark.parametrize("interval,verdict", [((2.0, 1.0, 3.0), SUPPORTED), ((-1.0, -2, -0.1), CONTRADICTED),
+                                              ((0.5, -0.5, 1.5), UNDECIDED)])
+def test_positive_exponent(interval, verdict):
+    assert positive_exponent(attrs("torque_alpha", *interval), "torque_alpha", "α", "claim").verdict == verdict
+
+
+def test_difference_has_the_claimed_sign_only_when_its_interval_excludes_zero():
+    low = attrs("eta_grid", 1.0, 0.8, 1.2)
+    high = attrs("eta_grid", 2.0, 1.8, 2.2)
+    assert difference(low, high, "eta_grid", "η", "claim", -1.0).verdict == SUPPORTED
+    assert difference(high, low, "eta_grid", "η", "claim", -1.0).verdict == CONTRADICTED
+    assert difference(low, attrs("eta_grid", 1.1, 0.7, 1.5), "eta_grid", "η", "claim", -1.0).verdict == UNDECIDED
+
+
+def test_off_diagonal_test_controls_the_family_wise_rate():
+    """Pure noise (z ~ N(0, 1)) on 4 x 16 entries: the Bonferroni test flags at most ~5 %
+    of 400 such tables; a real 6-sigma entry is caught."""
+    rng = np.random.default_rng(2)
+    error = np.ones((4, 4, 16))
+    flagged = sum(off_diagonal_blocks_vanish(rng.normal(size=(4, 4, 16)), error, 0.95).verdict == CONTRADICTED
+                  for _ in range(400))
+    assert flagged <= 0.08 * 400
+    c = rng.normal(size=(4, 4, 16)) * 0.1
+    c[0, 2, 3] = 6.0
+    assert off_diagonal_blocks_vanish(c, error, 0.95).verdict == CONTRADICTED
+
+
+def test_identities_without_torques_are_measured_against_c11():
+    c = np.zeros((4, 4, 5))
+    c[0, 0] = c[1, 1] = c[0, 1] = np.linspace(1, 2, 5)
+    c[2, 2], c[3, 3] = 1e-30, 3e-30  # mu = 0: torque entries at round-off
+    checks = identity_violations(c)
+    assert checks["C11 vs C22"] == 0 and checks["C33 vs C44"] < 1e-12
