@@ -30,6 +30,27 @@ schedule:
   default_fixed: {engine: {relaxation: fixed, relaxation_time: 5.0}}
   rate_5e-2_adaptive: {engine: {strain_rate: 5.0e-2}}
 
+# Rate convergence (issue 11): the paper's protocol (config/engine.yaml alone, not the
+# study's engine section) at the paper's rate (reference) and up to 100x faster, mu = 1
+# and mu = 0, and the added damping at two values, at N = 1024 where the lowest shells
+# reach wavelengths of ~27 diameters: cost, phi_J, phi, z, sliding fraction, low-k
+# C_ring_11.  The fastest rate indistinguishable from the paper's is the schedule of a
+# reference study.  Long: ~3 h on 2 cores (./study.sh results/benchmarks/rate.csv).
+rate:
+  size: 1024
+  seeds: 8
+  points:
+    paper: {strain_rate: 5.0e-4}
+    x3: {strain_rate: 1.5e-3}
+    x10: {strain_rate: 5.0e-3}
+    x30: {strain_rate: 1.5e-2}
+    x100: {strain_rate: 5.0e-2}
+    paper_damping0.3: {strain_rate: 5.0e-4, global_damping: 0.3}
+    x10_damping0.3: {strain_rate: 5.0e-3, global_damping: 0.3}
+    mu0_paper: {strain_rate: 5.0e-4, mu: 0.0}
+    mu0_x10: {strain_rate: 5.0e-3, mu: 0.0}
+    mu0_x100: {strain_rate: 5.0e-2, mu: 0.0}
+
 # The adaptive timestep against a fixed dt = 1e-4 on the paper's protocol (its rate and
 # stage strain, adaptive relaxations, from phi = 0.45), at sizes where the low-k shells
 # say something, same seeds: cost, phi_J, phi, z, P and low-k C_ring_11 side by side.

@@ -48,6 +48,8 @@ def sweep_points():
         "extreme": {name: (engine, BENCH["extreme"]["seeds"], size)
                     for name, engine in BENCH["extreme"]["points"].items()},
     }
+    rate = BENCH["rate"]
+    sweeps["rate"] = {name: (paper_engine(point), rate["seeds"], rate["size"]) for name, point in rate["points"].items()}
     control = BENCH["timestep_control"]
     for n in control["sizes"]:
         fixed = {"adaptive_timestep": False, "timestep": control["fixed_timestep"]}
@@ -64,6 +66,7 @@ SWEEP_X = {  # what each sweep's points stand for on a plot
     "timestep": sorted(BENCH["timestep"]["values"]),
     "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
     "schedule": list(range(len(BENCH["schedule"]))),
+    "rate": list(range(len(BENCH["rate"]["points"]))),
     "tolerance": sorted(BENCH["tolerance"]["values"]),
     "extreme": list(range(len(BENCH["extreme"]["points"]))),
 }
