@@ -38,7 +38,7 @@ rule all:
         "results/summary/exponents.csv",
         "results/summary/claims.md",
         "results/summary/provenance.md",
-        expand("results/figures/{figure}.{ext}", figure=FIGURES, ext=("pdf", "png")),
+        expand("results/figures/{figure}.{ext}", figure=FIGURE_INPUTS, ext=("pdf", "png")),
 
 
 # ./study.sh benchmarks (after `all`: it times the whole study); read only when a

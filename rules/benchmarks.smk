@@ -245,7 +245,7 @@ rule bench_study_rules:
         + [f"{BENCH_DIR}/rules/spectrum/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
         + [f"{BENCH_DIR}/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES]
         + [f"{BENCH_DIR}/rules/tables/{t}.tsv" for t in ("packings_table", "exponents_table", "claims", "provenance")]
-        + [f"{BENCH_DIR}/rules/figures/{f}.tsv" for f in FIGURES],
+        + [f"{BENCH_DIR}/rules/figures/{f}.tsv" for f in FIGURE_INPUTS],
     conda:
         STUDY_ENV
     script:

@@ -1,6 +1,7 @@
 # Shared helpers: conditions, wildcard constraints, paths.
 
 import json
+import sys
 from pathlib import Path
 
 # conda environment for --sdm conda (the README's set-up uses .venv instead)
@@ -13,17 +14,12 @@ ANALYSIS = config["analysis"]  # validated: the schema filled every default
 ROLES = config["figures"]
 LARGEST = max(SIZES)
 
-FIGURES = [
-    "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal",
-    "fig5_pressure_torque", "fig6_variance_frictional", "fig7_variance_frictionless",
-    "fig8_force_chains", "fig9_switch_protocol", "protocol_trace",
-]
 
 wildcard_constraints:
     condition="|".join(CONDITIONS) or "NONE",
     n=r"\d+",
     seed=r"\d+",
-    figure="|".join(FIGURES),
+    figure=r"fig\d_\w+|protocol_trace",
 
 
 def role(name):

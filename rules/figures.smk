@@ -1,165 +1,60 @@
-# The paper's figures, in its order; each needs only what it draws.  Each also takes
-# its script and the library's plotting module as inputs, so that editing (or touching)
-# them redraws the figures and nothing else.
+# The paper's figures (and the protocol trace): one rule; each figure needs only what it
+# draws (FIGURE_INPUTS) and takes its own module of analysis.figures as input, so that
+# editing one figure's code redraws that figure and nothing else.
 
 
-def figure_code(name):
-    return [os.path.join(workflow.basedir, "scripts", "figures", f"{name}.py"),
-            os.path.join(workflow.basedir, "src", "analysis", "figures.py")]
+def figure_inputs():
+    """{figure: {input name: path}} for the figures whose roles the study has; a figure
+    whose condition is missing is skipped with a message (a one-condition sweep)."""
+    largest = LARGEST
+    table = {
+        "fig1_fields": {"spectrum": ("frictional", lambda c: spectrum_path(c, largest, 1))},
+        "fig2_cartesian_matrix": {"ensemble": ("frictional", lambda c: ensemble_path(c, largest))},
+        "fig3_radial_matrix": {"ensemble": ("frictional", lambda c: ensemble_path(c, largest))},
+        "fig4_off_diagonal": {"ensemble": ("frictional", lambda c: ensemble_path(c, largest))},
+        "fig5_pressure_torque": {role: (role, lambda c: ensemble_path(c, largest))
+                                 for role in ("frictional", "frictional_B", "frictionless")},
+        "fig6_variance_frictional": {"ensemble": ("frictional", lambda c: ensemble_path(c, largest))},
+        "fig7_variance_frictionless": {"ensemble": ("frictionless", lambda c: ensemble_path(c, largest))},
+        "fig8_force_chains": {role: (role, lambda c: packing_path(c, largest, 1))
+                              for role in ("frictional", "frictionless")},
+        "fig9_switch_protocol": {"packing": ("switch", lambda c: packing_path(c, largest, 1)),
+                                 "ensemble": ("switch", lambda c: ensemble_path(c, largest))},
+    }
+    available = {}
+    for figure, inputs in table.items():
+        missing = sorted({r for r, _ in inputs.values() if ROLES[r] not in CONDITIONS})
+        if missing:
+            print(f"skipping {figure}: no condition plays {', '.join(missing)} (config figures:)", file=sys.stderr)
+            continue
+        available[figure] = {name: path(ROLES[r]) for name, (r, path) in inputs.items()}
+    available["protocol_trace"] = {name: packing_path(name, largest, 1) for name in CONDITIONS}
+    return available
 
 
-rule fig1_fields:
+FIGURE_INPUTS = figure_inputs()
+FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]}}
+
+
+def figure_code(figure):
+    folder = os.path.join(workflow.basedir, "src", "analysis", "figures")
+    return [os.path.join(folder, f"{figure}.py"), os.path.join(folder, "common.py")]
+
+
+rule figure:
+    """One of the paper's figures, results/figures/{figure}.pdf and .png."""
     input:
-        code=figure_code("fig1_fields"),
-        data=spectrum_path(role("frictional"), LARGEST, 1),
+        unpack(lambda w: {"code": figure_code(w.figure), **FIGURE_INPUTS[w.figure]}),
     output:
-        pdf="results/figures/fig1_fields.pdf",
-        png=report("results/figures/fig1_fields.png", category="Figures", caption="../docs/report/fig1.rst"),
+        pdf="results/figures/{figure}.pdf",
+        png=report("results/figures/{figure}.png", category="Figures", caption="../docs/report/figure.rst"),
     params:
-        cutoff=ANALYSIS["field_cutoff"],
+        settings=lambda w: FIGURE_PARAMS.get(w.figure, {}),
+    log:
+        "results/logs/figures/{figure}.log",
     benchmark:
-        "results/benchmarks/rules/figures/fig1_fields.tsv"
+        "results/benchmarks/rules/figures/{figure}.tsv"
     conda:
         STUDY_ENV
     script:
-        "../scripts/figures/fig1_fields.py"
-
-
-rule fig2_cartesian_matrix:
-    input:
-        code=figure_code("fig2_cartesian_matrix"),
-        data=ensemble_path(role("frictional"), LARGEST),
-    output:
-        pdf="results/figures/fig2_cartesian_matrix.pdf",
-        png=report("results/figures/fig2_cartesian_matrix.png", category="Figures", caption="../docs/report/fig2.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig2_cartesian_matrix.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig2_cartesian_matrix.py"
-
-
-rule fig3_radial_matrix:
-    input:
-        code=figure_code("fig3_radial_matrix"),
-        data=ensemble_path(role("frictional"), LARGEST),
-    output:
-        pdf="results/figures/fig3_radial_matrix.pdf",
-        png=report("results/figures/fig3_radial_matrix.png", category="Figures", caption="../docs/report/fig3.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig3_radial_matrix.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig3_radial_matrix.py"
-
-
-rule fig4_off_diagonal:
-    input:
-        code=figure_code("fig4_off_diagonal"),
-        data=ensemble_path(role("frictional"), LARGEST),
-    output:
-        pdf="results/figures/fig4_off_diagonal.pdf",
-        png=report("results/figures/fig4_off_diagonal.png", category="Figures", caption="../docs/report/fig4.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig4_off_diagonal.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig4_off_diagonal.py"
-
-
-rule fig5_pressure_torque:
-    input:
-        code=figure_code("fig5_pressure_torque"),
-        frictional=ensemble_path(role("frictional"), LARGEST),
-        frictional_B=ensemble_path(role("frictional_B"), LARGEST),
-        frictionless=ensemble_path(role("frictionless"), LARGEST),
-    output:
-        pdf="results/figures/fig5_pressure_torque.pdf",
-        png=report("results/figures/fig5_pressure_torque.png", category="Figures", caption="../docs/report/fig5.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig5_pressure_torque.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig5_pressure_torque.py"
-
-
-rule fig6_variance_frictional:
-    input:
-        code=figure_code("fig6_variance_frictional"),
-        data=ensemble_path(role("frictional"), LARGEST),
-    output:
-        pdf="results/figures/fig6_variance_frictional.pdf",
-        png=report("results/figures/fig6_variance_frictional.png", category="Figures", caption="../docs/report/fig6.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig6_variance_frictional.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig6_variance_frictional.py"
-
-
-rule fig7_variance_frictionless:
-    input:
-        code=figure_code("fig7_variance_frictionless"),
-        data=ensemble_path(role("frictionless"), LARGEST),
-    output:
-        pdf="results/figures/fig7_variance_frictionless.pdf",
-        png=report("results/figures/fig7_variance_frictionless.png", category="Figures", caption="../docs/report/fig7.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig7_variance_frictionless.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig7_variance_frictionless.py"
-
-
-rule fig8_force_chains:
-    input:
-        code=figure_code("fig8_force_chains"),
-        frictional=packing_path(role("frictional"), LARGEST, 1),
-        frictionless=packing_path(role("frictionless"), LARGEST, 1),
-    output:
-        pdf="results/figures/fig8_force_chains.pdf",
-        png=report("results/figures/fig8_force_chains.png", category="Figures", caption="../docs/report/fig8.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig8_force_chains.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig8_force_chains.py"
-
-
-rule fig9_switch_protocol:
-    input:
-        code=figure_code("fig9_switch_protocol"),
-        packing=packing_path(role("switch"), LARGEST, 1),
-        ensemble=ensemble_path(role("switch"), LARGEST),
-    output:
-        pdf="results/figures/fig9_switch_protocol.pdf",
-        png=report("results/figures/fig9_switch_protocol.png", category="Figures", caption="../docs/report/fig9.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/fig9_switch_protocol.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/fig9_switch_protocol.py"
-
-
-rule protocol_trace:
-    input:
-        code=figure_code("protocol_trace"),
-        **{name: packing_path(name, LARGEST, 1) for name in CONDITIONS},
-    output:
-        pdf="results/figures/protocol_trace.pdf",
-        png=report("results/figures/protocol_trace.png", category="Figures",
-                   caption="../docs/report/protocol_trace.rst"),
-    benchmark:
-        "results/benchmarks/rules/figures/protocol_trace.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/figures/protocol_trace.py"
+        "../scripts/figure.py"

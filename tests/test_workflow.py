@@ -44,7 +44,7 @@ def project(tmp_path_factory) -> Path:
         source = ROOT / name
         (shutil.copytree if source.is_dir() else shutil.copy2)(source, target / name)
     (target / "src" / "analysis").mkdir(parents=True)
-    shutil.copy2(ROOT / "src" / "analysis" / "figures.py", target / "src" / "analysis" / "figures.py")
+    shutil.copytree(ROOT / "src" / "analysis" / "figures", target / "src" / "analysis" / "figures")
     return target
 
 
@@ -90,6 +90,19 @@ def test_a_configfile_is_a_complete_overlay_of_engine_yaml(project):
     assert engine["mu"] == 1.0 and engine["model"] == "A" and engine["protocol"] == "standard"
 
 
+def assert_refused_before_any_job(project: Path, section: str, value: str, message: str) -> None:
+    """The ci config with ``section`` replaced by ``value`` (YAML) stops the dry run naming it."""
+    import yaml
+
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study[section] = yaml.safe_load(value)
+    (project / "bad_section.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "--configfile", "bad_section.yaml", check=False)
+    assert result.returncode != 0
+    assert message in result.stdout + result.stderr
+    assert not (project / "results").exists()
+
+
 @pytest.mark.parametrize("engine,message", [
     ("{mu: 0.5}", "engine.mu: set per condition"),
     ("{protocol: standard}", "engine.protocol: set per condition"),
@@ -98,15 +111,7 @@ def test_a_configfile_is_a_complete_overlay_of_engine_yaml(project):
     ("{stiffness: 3}", "engine.stiffness: unknown engine parameter"),
 ])
 def test_bad_engine_section_fails_before_any_job(project, engine, message):
-    import yaml
-
-    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
-    study["engine"] = yaml.safe_load(engine)
-    (project / "bad_engine.yaml").write_text(yaml.safe_dump(study))
-    result = snakemake(project, "-n", "--configfile", "bad_engine.yaml", check=False)
-    assert result.returncode != 0
-    assert message in result.stdout + result.stderr
-    assert not (project / "results").exists()
+    assert_refused_before_any_job(project, "engine", engine, message)
 
 
 @pytest.mark.parametrize("analysis,message", [
@@ -115,15 +120,7 @@ def test_bad_engine_section_fails_before_any_job(project, engine, message):
     ("{eta_window_fraction: [0.2, 0.1]}", "analysis.eta_window_fraction = [0.2, 0.1]"),
 ])
 def test_bad_fit_windows_fail_before_any_job(project, analysis, message):
-    import yaml
-
-    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
-    study["analysis"] = yaml.safe_load(analysis)
-    (project / "bad_windows.yaml").write_text(yaml.safe_dump(study))
-    result = snakemake(project, "-n", "--configfile", "bad_windows.yaml", check=False)
-    assert result.returncode != 0
-    assert message in result.stdout + result.stderr
-    assert not (project / "results").exists()
+    assert_refused_before_any_job(project, "analysis", analysis, message)
 
 
 def test_jobs_run_without_the_venv_on_the_path(project):
@@ -176,11 +173,12 @@ def test_ci_study_end_to_end(project):
     # nothing to do a second time
     again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
     assert "Nothing to be done" in again.stdout + again.stderr
-    # touching one figure script redraws that figure only
-    os.utime(project / "scripts" / "figures" / "fig4_off_diagonal.py")
+    # touching one figure's module redraws that figure only
+    os.utime(project / "src" / "analysis" / "figures" / "fig4_off_diagonal.py")
     touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
-    assert "fig4_off_diagonal" in touched.stdout
-    for rule in ("packing", "spectrum", "ensemble", "fig1_fields", "claims"):
+    assert "results/figures/fig4_off_diagonal.pdf" in touched.stdout
+    assert re.search(r"^figure +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
+    for rule in ("packing", "spectrum", "ensemble", "claims"):
         assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
     # the report
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")

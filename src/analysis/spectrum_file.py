@@ -70,6 +70,11 @@ def complex_values(ds: xr.Dataset) -> np.ndarray:
     return ds["sigma_k_real"].values + 1j * ds["sigma_k_imag"].values
 
 
+def read_spectrum(ds: xr.Dataset) -> Spectrum:
+    """The :class:`Spectrum` a spectrum file holds."""
+    return Spectrum(values=complex_values(ds), k=ds["kx"].values, box_length=float(ds.attrs["box_length"]))
+
+
 def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float = 1e-12, method: str = "nufft") -> xr.Dataset:
     with xr.open_dataset(packing, engine="netcdf4") as raw:
         ds = raw.load()

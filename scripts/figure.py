@@ -1,0 +1,8 @@
+"""Workflow step: one figure (rule `figure`), drawn by analysis.figures.<name>.draw."""
+from pathlib import Path
+
+from analysis.figures import draw
+
+inputs = {name: Path(path) for name, path in snakemake.input.items() if name != "code"}  # noqa: F821
+draw(snakemake.wildcards.figure, inputs, dict(snakemake.params.settings),  # noqa: F821
+     Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821

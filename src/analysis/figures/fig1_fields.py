@@ -1,0 +1,27 @@
+"""Fig. 1: the coarse-grained stress fields sigma_1..4(r), Eq. (gg), of one packing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..fields import coarse_grained_fields
+from ..spectrum_file import read_spectrum
+from .common import LABELS, STRESS, condition_label, open_dataset, plt, save_figure
+
+
+def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+    """``inputs["spectrum"]``: a spectrum file; ``params["cutoff"]``: r_c [length]."""
+    ds = open_dataset(inputs["spectrum"])
+    spectrum = read_spectrum(ds)
+    cutoff = params["cutoff"]
+    fields = coarse_grained_fields(spectrum, cutoff, grid_points=max(128, 4 * spectrum.n_max + 1))
+    fig, axes = plt.subplots(2, 2, figsize=(7, 6.4), constrained_layout=True)
+    extent = [0, spectrum.box_length, 0, spectrum.box_length]
+    for a, ax in enumerate(axes.ravel()):
+        image = ax.imshow(fields.values[a].T, origin="lower", extent=extent, cmap="RdBu_r")
+        ax.set_title(f"{LABELS[a]}(r), $r_c$ = {cutoff:g}")
+        ax.set_xlabel("x [length]")
+        ax.set_ylabel("y [length]")
+        fig.colorbar(image, ax=ax, label=f"{LABELS[a]} [{STRESS}]", shrink=0.85)
+    fig.suptitle(f"Coarse-grained stress fields ({condition_label(ds)}, seed {ds.attrs.get('seed')})", fontsize=9)
+    save_figure(fig, stem)

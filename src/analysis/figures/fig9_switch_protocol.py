@@ -1,0 +1,24 @@
+"""Fig. 9: the friction-switch protocol, (a) force chains, (b) C_ring_11(k)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .common import STRESS, chains_panel, condition_label, log_axes, open_dataset, plt, power_line, save_figure
+
+
+def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+    """``inputs["packing"]``: a switch packing; ``inputs["ensemble"]``: the switch ensemble."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 4.2), constrained_layout=True)
+    chains_panel(left, inputs["packing"], "(a) friction switched on at jamming")
+    ds = open_dataset(inputs["ensemble"])
+    k = ds["shell_k"].values
+    c, e = ds["C_radial_shell"].values[0, 0], ds["C_radial_shell_error"].values[0, 0]
+    right.errorbar(k, c, yerr=e, fmt="o", ms=3, capsize=1.5, label=condition_label(ds))
+    power_line(right, ds, k, c, "nu", -1.0, "C3", "ν")
+    log_axes(right)
+    right.set_xlabel("k [1/length]")
+    right.set_ylabel(r"$\mathring{C}_{11}(k)$ [" + f"{STRESS}]$^2$ length$^2$")
+    right.set_title("(b) pressure autocorrelation", fontsize=9)
+    right.legend(fontsize=7)
+    save_figure(fig, stem)

@@ -1,0 +1,47 @@
+"""P(phi) and z(phi) along the jamming protocol, from the packing files' trace."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .common import open_dataset, plt, save_figure
+
+
+def _trace(packing: Path) -> tuple[dict, dict[str, np.ndarray]]:
+    ds = open_dataset(packing)
+    columns = {name[len("trace_"):]: ds[name].values for name in ds.data_vars if name.startswith("trace_")}
+    return dict(ds.attrs), columns
+
+
+def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+    """P(phi) and z(phi) along the jamming protocol (the packing files' trace), one line
+    per packing: the relaxed states kept (solid), the compression stages (dots), the
+    states a rollback undid (x), the friction switch (star).  ``inputs``: condition name ->
+    packing file."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
+    for (label, path), color in zip(inputs.items(), ("C0", "C1", "C2", "C3", "C4", "C5"), strict=False):
+        attrs, t = _trace(path)
+        n, kind = attrs["n_particles"], t["kind"].astype(str)
+        z = 2.0 * t["contacts"] / n
+        relaxed = np.isin(kind, ("relax", "final", "rollback", "switch"))
+        undone = np.zeros(len(kind), dtype=bool)
+        undone[np.nonzero(kind == "rollback")[0] - 1] = True  # the relax right before a rollback
+        kept = relaxed & ~undone & (kind != "rollback")
+        for ax, y in ((left, t["pressure"]), (right, z)):
+            ax.plot(t["packing_fraction"][kept], y[kept], "-", color=color, lw=1,
+                    label=f"{label} (μ = {attrs['mu']:g}, {attrs['protocol']})")
+            ax.plot(t["packing_fraction"][kind == "compress"], y[kind == "compress"], ".", color=color, ms=2)
+            ax.plot(t["packing_fraction"][undone], y[undone], "x", color=color, ms=4)
+            ax.plot(t["packing_fraction"][kind == "switch"], y[kind == "switch"], "*", color=color, ms=9)
+    left.set_yscale("symlog", linthresh=1e-3)
+    left.axhline(attrs["target_pressure"], color="0.5", lw=0.6, ls="--")
+    left.set_ylabel("P [force/length] (symlog)")
+    right.set_ylabel("z = 2 contacts / N (rattlers included)")
+    for ax in (left, right):
+        ax.set_xlabel(r"packing fraction $\phi$")
+    left.legend(fontsize=6)
+    left.set_title("(a) pressure along the protocol", fontsize=9)
+    right.set_title("(b) coordination along the protocol", fontsize=9)
+    save_figure(fig, stem)
