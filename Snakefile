@@ -14,6 +14,10 @@ import sys
 
 # Jobs call a bare `python` (with --sdm conda, the env's); without conda it is the
 # interpreter running Snakemake, so `.venv/bin/snakemake` works without ./study.sh too.
+envvars:
+    "PATH",
+
+
 os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
 
 # The default study unless the command line names its own: a --configfile is a complete
@@ -33,10 +37,11 @@ include: "rules/figures.smk"
 
 
 rule all:
+    """Every table and figure of the study (the default target)."""
     input:
         "results/summary/packings.csv",
         "results/summary/exponents.csv",
-        "results/summary/claims.md",
+        [] if MISSING_ROLES else "results/summary/claims.md",
         "results/summary/provenance.md",
         expand("results/figures/{figure}.{ext}", figure=FIGURE_INPUTS, ext=("pdf", "png")),
 

@@ -2,6 +2,7 @@
 
 
 rule spectrum:
+    """The Hardy stress spectrum of one packing, Eq. (hardy), and its balance residuals."""
     input:
         "results/packings/{condition}/N{n}/seed{seed}.nc",
     output:
@@ -21,6 +22,7 @@ rule spectrum:
 
 
 rule ensemble:
+    """Correlation matrices, V_P(R), exponents and transforms of one condition and size."""
     input:
         lambda w: [spectrum_path(w.condition, w.n, seed) for seed in SEEDS],
     output:

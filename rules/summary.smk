@@ -2,12 +2,15 @@
 
 
 rule packings_table:
+    """One row per packing: condition, N, seed, P, phi, phi_J, residuals, cost, spectrum path."""
     input:
         [packing_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
     output:
         "results/summary/packings.csv",
     params:
         spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+    log:
+        "results/logs/tables/packings_table.log",
     benchmark:
         "results/benchmarks/rules/tables/packings_table.tsv"
     conda:
@@ -17,12 +20,15 @@ rule packings_table:
 
 
 rule exponents_table:
+    """One row per condition and size: nu, eta (log slope and grid model), alpha, with intervals."""
     input:
         [ensemble_path(c, n) for c in CONDITIONS for n in SIZES],
     output:
         "results/summary/exponents.csv",
     params:
         conditions=[c for c in CONDITIONS for n in SIZES],
+    log:
+        "results/logs/tables/exponents_table.log",
     benchmark:
         "results/benchmarks/rules/tables/exponents_table.tsv"
     conda:
@@ -31,30 +37,42 @@ rule exponents_table:
         "../scripts/exponents_table.py"
 
 
-rule claims:
-    input:
-        frictional=ensemble_path(role("frictional"), LARGEST),
-        frictional_B=ensemble_path(role("frictional_B"), LARGEST),
-        frictionless=ensemble_path(role("frictionless"), LARGEST),
-        switch=ensemble_path(role("switch"), LARGEST),
-    output:
-        report("results/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
-    params:
-        confidence=ANALYSIS["confidence"],
-        roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
-    benchmark:
-        "results/benchmarks/rules/tables/claims.tsv"
-    conda:
-        STUDY_ENV
-    script:
-        "../scripts/claims.py"
+# the claims need every role of the paper's comparisons (config `figures:`)
+MISSING_ROLES = sorted(name for name, condition in ROLES.items() if condition not in CONDITIONS)
+if MISSING_ROLES:
+    print(f"skipping claims.md: no condition plays {', '.join(MISSING_ROLES)} (config figures:)", file=sys.stderr)
+else:
+
+    rule claims:
+        """The paper's claims with verdicts (docs/verdicts.md), at the largest N."""
+        input:
+            frictional=ensemble_path(role("frictional"), LARGEST),
+            frictional_B=ensemble_path(role("frictional_B"), LARGEST),
+            frictionless=ensemble_path(role("frictionless"), LARGEST),
+            switch=ensemble_path(role("switch"), LARGEST),
+        output:
+            report("results/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
+        params:
+            confidence=ANALYSIS["confidence"],
+            roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
+        log:
+            "results/logs/tables/claims.log",
+        benchmark:
+            "results/benchmarks/rules/tables/claims.tsv"
+        conda:
+            STUDY_ENV
+        script:
+            "../scripts/claims.py"
 
 
 rule provenance:
+    """Software versions, workflow commit and the configuration of this run."""
     output:
         report("results/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
     params:
         config=config,
+    log:
+        "results/logs/tables/provenance.log",
     benchmark:
         "results/benchmarks/rules/tables/provenance.tsv"
     conda:

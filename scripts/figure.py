@@ -6,3 +6,4 @@ from analysis.figures import draw
 inputs = {name: Path(path) for name, path in snakemake.input.items() if name != "code"}  # noqa: F821
 draw(snakemake.wildcards.figure, inputs, dict(snakemake.params.settings),  # noqa: F821
      Path(snakemake.output.pdf).with_suffix(""))  # noqa: F821
+Path(snakemake.log[0]).write_text(f"wrote {snakemake.output.pdf} and .png\n")  # noqa: F821

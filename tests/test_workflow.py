@@ -135,6 +135,23 @@ def test_jobs_run_without_the_venv_on_the_path(project):
     shutil.rmtree(project / "results")
 
 
+def test_lint_is_clean(project):
+    result = snakemake(project, "--lint")
+    assert "Congratulations, your workflow is in a good condition" in result.stdout + result.stderr
+
+
+def test_a_one_condition_sweep_skips_what_it_cannot_draw(project):
+    import yaml
+
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["conditions"] = [c for c in study["conditions"] if c["name"] == "frictional_A"]
+    (project / "one_condition.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "--configfile", "one_condition.yaml")
+    output = result.stdout + result.stderr
+    assert "skipping fig5_pressure_torque" in output and "skipping claims.md" in output
+    assert "results/figures/fig6_variance_frictional.pdf" in output  # what it can draw it draws
+
+
 def test_slurm_profile_is_accepted(project):
     result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--profile", "profiles/slurm")
     assert "fig1_fields" in result.stdout
