@@ -36,6 +36,15 @@ include: "rules/summary.smk"
 include: "rules/figures.smk"
 
 
+localrules:
+    all,
+    figure,
+    packings_table,
+    exponents_table,
+    claims,
+    provenance,
+
+
 rule all:
     """Every table and figure of the study (the default target)."""
     input:

@@ -6,5 +6,9 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bash scripts/setup_env.sh
 export PATH="$PWD/.venv/bin:$PATH"
-# profiles/default is Snakemake's workflow profile: it is used unless --workflow-profile says otherwise
-exec snakemake "$@"
+# profiles/local (all cores, keep going, rerun incomplete jobs) unless a profile is named:
+# a cluster profile (profiles/slurm) then applies alone, key by key
+case " $* " in
+  *" --profile "*|*" --profile="*) exec snakemake "$@" ;;
+  *) exec snakemake --profile profiles/local "$@" ;;
+esac

@@ -1,7 +1,7 @@
 # Packings: one netCDF file per condition, size and seed (src/engine).
 
-# several MPI ranks for one packing: LAMMPS on MPICH's mpiexec (from the venv)
-MPI_LAUNCH = f"mpiexec -n {config['mpi_ranks']} " if int(config["mpi_ranks"]) > 1 else ""
+# several MPI ranks for one packing: LAMMPS on MPICH's mpiexec (from the venv), or the
+# launcher a profile names as the `mpi` resource (srun on SLURM), with `tasks` ranks
 
 rule packing:
     """One jammed packing (the paper's protocol, src/engine): condition x N x seed."""
@@ -11,10 +11,10 @@ rule packing:
         engine=engine_settings,
         plugin=PLUGIN_DIGEST,  # the contact law's C++ sources: editing them reruns the packings
         checkpoint="results/checkpoints/{condition}/N{n}/seed{seed}",
-        launch=MPI_LAUNCH,
     threads: config["mpi_ranks"]
     resources:
-        mpi_ranks=config["mpi_ranks"],
+        tasks=config["mpi_ranks"],
+        mpi="mpiexec",
         runtime=24 * 60,
         mem_mb=2000,
     log:
@@ -24,5 +24,5 @@ rule packing:
     conda:
         STUDY_ENV
     shell:
-        "{params.launch}python -m engine.simulate --engine-json '{params.engine}' --n-particles {wildcards.n} "
+        "{resources.mpi} -n {resources.tasks} python -m engine.simulate --engine-json '{params.engine}' --n-particles {wildcards.n} "
         "--seed {wildcards.seed} --out {output} --checkpoint-dir {params.checkpoint} > {log} 2>&1"

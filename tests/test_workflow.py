@@ -153,8 +153,15 @@ def test_a_one_condition_sweep_skips_what_it_cannot_draw(project):
 
 
 def test_slurm_profile_is_accepted(project):
-    result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--profile", "profiles/slurm")
+    """The SLURM profile alone (no local profile mixed in): MPI ranks as tasks launched by
+    srun, one CPU each, the profile's own latency wait."""
+    result = snakemake(project, "-n", "-p", "--configfile", "config/ci.yaml", "--config", "mpi_ranks=4",
+                       "--profile", "profiles/slurm")
     assert "fig1_fields" in result.stdout
+    assert "srun -n 4 python -m engine.simulate" in result.stdout
+    packing = result.stdout[result.stdout.index("rule packing:"):]
+    packing = packing[:packing.index("Shell command")]
+    assert "tasks=4" in packing and "mpi=srun" in packing and "threads:" not in packing  # 1 thread, 4 tasks
 
 
 def test_one_figure_needs_only_its_inputs(project):
