@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -108,3 +109,51 @@ def test_a_system_too_large_for_the_memory_is_refused_before_running(tmp_path):
     with pytest.raises(MemoryError, match="this machine holds up to about N ="):
         make_packing(params, 10**12, 1, tmp_path / "packing.nc", verbose=False)
     assert_no_output(tmp_path)
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--n-particles", "3"], "--n-particles 3: need at least 16 disks"),
+    (["--seed", "-3"], "--seed -3: must be a non-negative integer"),
+])
+def test_cli_arguments_are_refused_up_front_naming_the_argument(tmp_path, capsys, args, message):
+    base = {"--n-particles": "64", "--seed": "1"}
+    base.update(dict(zip(args[::2], args[1::2], strict=True)))
+    argv = [item for pair in base.items() for item in pair] + ["--out", str(tmp_path / "p.nc"), "--config", str(FAST)]
+    assert main(argv) == 1
+    assert message in capsys.readouterr().err
+    assert_no_output(tmp_path)
+
+
+def test_a_folder_as_output_is_refused_before_the_simulation(tmp_path, capsys):
+    assert main(["--n-particles", "64", "--seed", "1", "--out", str(tmp_path), "--config", str(FAST)]) == 1
+    assert "is a folder, not a file name" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into any folder")
+def test_an_unwritable_output_folder_is_refused_before_the_simulation(tmp_path, capsys):
+    folder = tmp_path / "locked"
+    folder.mkdir()
+    folder.chmod(0o500)
+    try:
+        status = main(["--n-particles", "64", "--seed", "1", "--out", str(folder / "p.nc"), "--config", str(FAST)])
+    finally:
+        folder.chmod(0o700)
+    assert status == 1 and "is not writable" in capsys.readouterr().err
+
+
+def test_a_real_bug_keeps_its_traceback(monkeypatch):
+    import engine.simulate as simulate
+
+    def broken(*args, **kwargs):
+        raise KeyError("nu_low")
+
+    monkeypatch.setattr(simulate, "make_packing", broken)
+    with pytest.raises(KeyError, match="nu_low"):
+        main(["--n-particles", "64", "--seed", "1", "--out", "/tmp/never.nc", "--config", str(FAST)])
+
+
+def test_quiet_prints_nothing(tmp_path, capsys):
+    assert main(["--n-particles", "32", "--seed", "1", "--out", str(tmp_path / "p.nc"), "--config", str(FAST),
+                 "--quiet"]) == 0
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err == ""

@@ -57,6 +57,7 @@ from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
 from .windows import FitWindows
 
+FEW_SAMPLES = 5  # below this a percentile bootstrap over samples says little
 STRESS2 = "(force/length)^2 length^2"  # C = A <sigma sigma*>: stress^2 x area
 
 
@@ -243,12 +244,15 @@ def main(argv: list[str] | None = None) -> int:
             result.attrs["nu_shells"] = list(args.nu_shells)
         if args.eta_window_fraction:
             result.attrs["eta_window_fraction"] = list(args.eta_window_fraction)
+        if len(spectra) < FEW_SAMPLES:
+            print(f"warning: {len(spectra)} samples: bootstrap intervals over so few samples are unreliable "
+                  f"(degenerate with 2); use at least {FEW_SAMPLES}", file=sys.stderr)
         write_atomically(result, args.out)
         a = result.attrs
         print(f"wrote {args.out}: {a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "
               f"eta = {a['eta']:.3f} [{a['eta_low']:.3f}, {a['eta_high']:.3f}], "
               f"torque alpha = {a['torque_alpha']:.3f}")
-    except Exception as error:
+    except (ValueError, OSError) as error:  # bad input: one line; anything else keeps its traceback
         print(f"error: {error}", file=sys.stderr)
         return 1
     return 0

@@ -99,13 +99,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tolerance", type=float, default=1e-12)
     parser.add_argument("--method", choices=("nufft", "direct"), default="nufft")
     args = parser.parse_args(argv)
+    if args.n_max < 1:
+        parser.error(f"--n-max {args.n_max}: must be at least 1")
+    if not 0 < args.tolerance < 1:
+        parser.error(f"--tolerance {args.tolerance}: must lie in (0, 1)")
     try:
         start = time.perf_counter()
         ds = make_spectrum_file(args.packing, args.out, args.n_max, args.tolerance, args.method)
         print(f"wrote {args.out}: n_max = {args.n_max}, divergence residual {ds.attrs['divergence_residual']:.2g}, "
               f"radial residuals {ds.attrs['radial_12_residual']:.2g} {ds.attrs['radial_34_residual']:.2g}, "
               f"{time.perf_counter() - start:.2f} s")
-    except Exception as error:
+    except (ValueError, OSError) as error:  # bad input: one line; anything else keeps its traceback
         print(f"error: {error}", file=sys.stderr)
         return 1
     return 0

@@ -155,7 +155,9 @@ class JammingProtocol:
         radii = system.read_state(self.lmp).radii
         self._disk_area = float(np.pi * np.sum(radii**2))
         self._radii = tuple(float(r) for r in np.unique(radii))
-        log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})", self.rank)
+        if self.verbose:
+            log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})",
+                self.rank)
 
     # ----- readings and running ---------------------------------------------------
     def _read(self) -> Reading:
@@ -405,8 +407,10 @@ class JammingProtocol:
         """The final relaxation left the target window or did not settle (a creeping
         frictional packing): undo the last stage from above, else compress on from below."""
         reading = self._read()
-        log(f"cycle {self.progress.cycle}: final relaxation did not settle (P = {reading.pressure:.4g}, residual "
-            f"{reading.residual:.3g}); back to compression cycles", self.rank)
+        if self.verbose:
+            log(f"cycle {self.progress.cycle}: final relaxation did not settle within max_final_relaxation_time "
+                f"or left the target window (P = {reading.pressure:.4g}, monitor residual {reading.residual:.3g}); "
+                "back to compression cycles", self.rank)
         self.progress.last_jammed = False
         if reading.pressure > self._upper_pressure():
             if self.before_stage is None:  # only before any stage was kept: cannot happen above the window

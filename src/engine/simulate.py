@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -87,6 +88,34 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
         lmp.close()
 
 
+MIN_PARTICLES = 16  # the schema's smallest N: a cell of fewer disks is under ~3 diameters wide
+
+
+def check_output_path(out: Path) -> None:
+    """Refuse, before any simulation, an output that cannot be written."""
+    out = Path(out)
+    if out.is_dir():
+        raise ConfigError(f"--out {out}: is a folder, not a file name")
+    folder = out.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ConfigError(f"--out {out}: cannot create its folder ({error.strerror})") from None
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise ConfigError(f"--out {out}: its folder {folder} is not writable")
+
+
+def expected_failure(error: BaseException) -> bool:
+    """Errors the engine reports in one line (bad input, refusals, LAMMPS's or the plugin's
+    own messages); anything else is a bug and keeps its traceback."""
+    from .checkpoint import CheckpointError
+    from .lammps_system import BlowUpError
+    from .protocol import ProtocolError
+
+    known = (ConfigError, ProtocolError, BlowUpError, CheckpointError, MemoryError, ValueError)
+    return isinstance(error, known) or str(error).lstrip().startswith("ERROR")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--n-particles", type=int, required=True)
@@ -99,11 +128,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quiet", action="store_true")
     args = parser.parse_args(argv)
     try:
-        if args.n_particles < 2:
-            raise ConfigError(f"--n-particles {args.n_particles}: need at least 2 disks")
+        if args.n_particles < MIN_PARTICLES:
+            raise ConfigError(f"--n-particles {args.n_particles}: need at least {MIN_PARTICLES} disks")
+        if args.seed < 0:
+            raise ConfigError(f"--seed {args.seed}: must be a non-negative integer")
+        check_output_path(args.out)
         params = parameters_from_args(args.config, args.set, args.engine_json)
         make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet)
-    except Exception as error:  # one clear line, no traceback, no output file
+    except Exception as error:  # expected failures: one clear line, no traceback, no output file
+        if not expected_failure(error):
+            raise
         message = str(error).strip().splitlines()
         print(f"error: {message[0] if message else type(error).__name__}", file=sys.stderr)
         for line in message[1:]:
