@@ -135,6 +135,23 @@ def test_jobs_run_without_the_venv_on_the_path(project):
     shutil.rmtree(project / "results")
 
 
+def test_the_conda_env_holds_the_projects_dependencies():
+    """envs/study.yaml cannot install the project by path (Snakemake builds it from a copy):
+    it lists pyproject.toml's dependencies, exactly, and its post-deploy script installs
+    the project from the folder Snakemake runs in."""
+    import tomllib
+
+    import yaml
+
+    env = yaml.safe_load((ROOT / "envs" / "study.yaml").read_text())
+    pip = next(item["pip"] for item in env["dependencies"] if isinstance(item, dict))
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert sorted(pip) == sorted(d.split("#")[0].strip() for d in project["dependencies"])
+    assert not any(item.startswith("-e") or ".." in item for item in pip)
+    post_deploy = ROOT / "envs" / "study.post-deploy.sh"
+    assert os.access(post_deploy, os.X_OK) and "pip install --no-deps -e ." in post_deploy.read_text()
+
+
 def test_lint_is_clean(project):
     result = snakemake(project, "--lint")
     assert "Congratulations, your workflow is in a good condition" in result.stdout + result.stderr
