@@ -27,6 +27,7 @@ REQUIRED_ATTRIBUTES = [
     "box_length_x", "box_length_y", "mu", "model", "protocol", "seed", "kn", "kt", "gamma_n", "gamma_t",
     "timestep", "target_pressure", "pressure", "packing_fraction", "max_force_residual",
     "max_torque_residual", "lammps_version", "software_version", "jamming_packing_fraction", "max_relaxed_pressure",
+    "Conventions", "title", "source", "history", "references", "unit_system", "sign_conventions",
 ]
 
 
@@ -58,6 +59,7 @@ def test_file_has_the_documented_layout(made):
     for name in REQUIRED_ATTRIBUTES:
         assert name in ds.attrs, name
     assert ds.sizes["particle"] == N
+    assert ds.attrs["Conventions"] == "CF-1.10" and "10.1103/PhysRevB.103.054110" in ds.attrs["references"]
 
 
 def test_final_state_is_in_mechanical_equilibrium(made):

@@ -50,3 +50,30 @@ def test_bad_packing_gives_an_error_and_no_file(tmp_path, capsys):
     assert main([str(packing), str(out), "--n-max", "4"]) == 1
     assert "force has NaN" in capsys.readouterr().err
     assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["packing.nc"]
+
+
+def test_a_spectrum_file_records_its_packing(tmp_path):
+    """Provenance: the spectrum names the packing it came from and its checksum."""
+    import hashlib
+
+    import numpy as np
+    import xarray as xr
+
+    from analysis.spectrum_file import make_spectrum_file
+    from engine.packing_io import write_atomically
+
+    box = 4.0
+    position = np.array([[0.5, 0.5], [1.1, 0.5], [2.5, 3.9], [2.5, 0.2]])
+    i, j = np.array([0, 2]), np.array([1, 3])
+    branch = position[i] - position[j]
+    branch -= box * np.round(branch / box)  # minimum image, as the engine writes it
+    packing = xr.Dataset(
+        {"position": (("particle", "xy"), position), "radius": ("particle", np.full(4, 0.35)),
+         "contact_i": ("contact", i), "contact_j": ("contact", j), "branch": (("contact", "xy"), branch),
+         "force": (("contact", "xy"), np.array([[-1.0, 0.1], [0.2, 0.8]]))},
+        attrs={"box_length_x": box, "box_length_y": box, "mu": 1.0, "model": "A", "protocol": "standard", "seed": 1})
+    write_atomically(packing, tmp_path / "p.nc")
+    ds = make_spectrum_file(tmp_path / "p.nc", tmp_path / "s.nc", 4, method="direct")
+    assert ds.attrs["source_packing"] == str(tmp_path / "p.nc")
+    assert ds.attrs["source_packing_sha256"] == hashlib.sha256((tmp_path / "p.nc").read_bytes()).hexdigest()
+    assert ds.attrs["Conventions"] == "CF-1.10" and ds["component"].attrs["long_name"]

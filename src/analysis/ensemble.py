@@ -47,6 +47,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from engine.atomic import netcdf_global_attributes
 from engine.packing_io import write_atomically
 
 from .correlations import block_average, correlation_matrices
@@ -174,7 +175,8 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
         "torque_transform": _var(("m", "r"), torque_t, pressure2, "Eq. (transforms) of C_ring_44"),
     }
     coords = {
-        "a": list(COMPONENTS), "b": list(COMPONENTS),
+        "a": ("a", list(COMPONENTS), {"long_name": "first stress component (row)"}),
+        "b": ("b", list(COMPONENTS), {"long_name": "second stress component (column)"}),
         "kx": ("kx", k, {"units": "1/length", "long_name": "2 pi n_x / <L>"}),
         "ky": ("ky", k, {"units": "1/length", "long_name": "2 pi n_y / <L>"}),
         "shell": ("shell", np.arange(1, len(c.shell_k) + 1), {"units": "1", "long_name": "round(|n|)"}),
@@ -182,7 +184,9 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
         "m": ("m", ms, {"units": "1", "long_name": "Bessel order of the transform"}),
         "r": ("r", transform_r, {"units": "length", "long_name": "distance"}),
     }
-    attrs = {"n_samples": s, "box_length": mean_length,
+    attrs = {**netcdf_global_attributes("Ensemble stress correlations (Lemaitre et al., PRB 103, 054110)",
+                                        "python -m analysis.ensemble", f"ensemble of {s} spectrum files"),
+             "n_samples": s, "box_length": mean_length,
              "box_length_spread": float(np.max(np.abs(lengths / mean_length - 1))), "confidence": confidence,
              "n_max": n_max}
     for name, fit in fits.items():

@@ -15,6 +15,7 @@ packing_fraction), copied so that later stages need not reopen the packing.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import sys
 import time
 from pathlib import Path
@@ -22,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from engine.atomic import netcdf_global_attributes
 from engine.packing_io import write_atomically
 
 from .balance import balance_residuals
@@ -44,11 +46,14 @@ def spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, packing_
                              {"units": unit, "long_name": "imaginary part of Hardy stress spectrum, Eq. (hardy)"}),
         },
         coords={
-            "component": list(COMPONENTS),
+            "component": ("component", list(COMPONENTS),
+                          {"long_name": "spherical stress component, Eq. (stress): pressure, two shears, torque"}),
             "kx": ("kx", spectrum.k, {"units": "1/length", "long_name": "wavevector x component 2 pi n_x / L"}),
             "ky": ("ky", spectrum.k, {"units": "1/length", "long_name": "wavevector y component 2 pi n_y / L"}),
         },
         attrs={
+            **netcdf_global_attributes("Hardy stress spectrum of one packing (Lemaitre et al., PRB 103, 054110)",
+                                       "python -m analysis.spectrum_file", f"spectrum ({method}) of a packing file"),
             "method": method,
             "tolerance": float(tolerance),
             "n_max": int(spectrum.n_max),
@@ -87,6 +92,8 @@ def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float = 
     else:
         raise ValueError(f"unknown method {method!r} (expected 'nufft' or 'direct')")
     result = spectrum_dataset(spectrum, method, tolerance, dict(ds.attrs), network.n_particles)
+    result.attrs["source_packing"] = str(packing)
+    result.attrs["source_packing_sha256"] = hashlib.sha256(Path(packing).read_bytes()).hexdigest()
     write_atomically(result, out)
     return result
 

@@ -25,3 +25,28 @@ def temporary_beside(out: Path, suffix: str = ".tmp") -> Path:
     os.close(fd)
     os.chmod(tmp, 0o666 & ~_umask())
     return Path(tmp)
+
+
+# global attributes of every netCDF file the study writes (CF conventions, section 2.6)
+UNIT_SYSTEM = ("model units of the paper (Sec. II): mass = one disk's mass, length = the unit of the radii "
+               "R1 = 0.35, R2 = 0.49, time = the unit that goes with k_n' = 2e6, force = mass length / time^2; "
+               "2D: pressure and stress in force/length. A variable's `units` names these model units; "
+               "pure numbers have units '1'")
+REFERENCES = ("A. Lemaitre, C. Mondal, I. Procaccia, S. Roy, Stress correlations in frictional granular media, "
+              "Phys. Rev. B 103, 054110 (2021), doi:10.1103/PhysRevB.103.054110")
+
+
+def netcdf_global_attributes(title: str, source: str, history: str) -> dict[str, str]:
+    """Conventions, title, source, history (UTC time stamp + what made the file), references
+    and the unit system, for a dataset's attrs."""
+    import datetime
+
+    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+    return {"Conventions": "CF-1.10", "title": title, "source": source, "history": f"{stamp}: {history}",
+            "references": REFERENCES, "unit_system": UNIT_SYSTEM}
+
+
+def compressed_encoding(dataset) -> dict:
+    """zlib level 4 for every data variable (netCDF4), shuffle on."""
+    return {name: {"zlib": True, "complevel": 4, "shuffle": True}
+            for name, variable in dataset.data_vars.items() if variable.dtype.kind in "fiu"}

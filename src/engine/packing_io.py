@@ -15,7 +15,7 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
-from .atomic import temporary_beside
+from .atomic import compressed_encoding, netcdf_global_attributes, temporary_beside
 from .params import EngineParameters
 from .state import PackingResult, StageRecord
 
@@ -47,7 +47,11 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
     }
     data.update(trace_variables(result.trace))
     attrs: dict[str, Any] = {
-        "title": "Jammed frictional disk packing (Lemaitre et al., PRB 103, 054110)",
+        **netcdf_global_attributes("Jammed frictional disk packing (Lemaitre et al., PRB 103, 054110)",
+                                   f"engine {__version__} (python -m engine.simulate), LAMMPS {result.lammps_version} "
+                                   "with the hertz/mindlin/2d plugin",
+                                   f"jamming protocol ({params.protocol}, mu = {params.mu:g}, model {params.model}), "
+                                   f"seed {seed}"),
         "box_length_x": float(state.box[0]),
         "box_length_y": float(state.box[1]),
         "mu": float(params.mu),
@@ -74,10 +78,11 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "wall_seconds": float(result.wall_seconds),
         "lammps_version": result.lammps_version,
         "software_version": __version__,
-        "conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
+        "sign_conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
     }
     attrs.update({f"engine_{k}": (v if not isinstance(v, bool) else int(v)) for k, v in params.as_dict().items()})
-    return xr.Dataset(data, coords={"xy": ["x", "y"]}, attrs=attrs)
+    xy_coord = ("xy", ["x", "y"], {"long_name": "Cartesian component"})
+    return xr.Dataset(data, coords={"xy": xy_coord}, attrs=attrs)
 
 
 # the protocol trace: one row per stage (engine.state.StageRecord), along `stage`
@@ -124,7 +129,7 @@ def write_atomically(dataset: xr.Dataset, path: Path) -> None:
     path = Path(path)
     tmp = temporary_beside(path)
     try:
-        dataset.to_netcdf(tmp, engine="netcdf4")
+        dataset.to_netcdf(tmp, engine="netcdf4", encoding=compressed_encoding(dataset))
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
