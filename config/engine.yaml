@@ -21,6 +21,9 @@ coulomb_cap: elastic        # the cap is mu times the elastic normal force k_n D
                             # or mu times elastic + damping ("total", as LAMMPS's gran styles).
                             # Elastic: at rest both agree; elastic keeps the cap independent of
                             # the velocity, so a slipping contact cannot be pushed past it by damping.
+rolling: paper              # "paper": Eq. (rotation) with the lever |r_ij|/2 on both grains;
+                            # "radius_weighted": R_i w_i + R_j w_j and torques -R_i F_t, -R_j F_t, the
+                            # LAMMPS/LIGGGHTS convention the paper says it ran with (sensitivity test)
 
 # --- integration ---
 timestep: 1.0e-4            # [time] MD timestep when adaptive_timestep is off, and the reference

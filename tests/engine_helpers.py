@@ -14,8 +14,9 @@ TEST_CHECKS = StabilityChecks(steps_per_collision=1.0, max_overlap=0.9, check_ev
 
 
 def law(model: str = "A", mu: float = 1.0, cap: str = "elastic", gamma_n: float = 30.0,
-        gamma_t: float = 20.0) -> LawParameters:
-    return LawParameters(kn=2e6, kt=2e6, gamma_n=gamma_n, gamma_t=gamma_t, mu=mu, model=model, cap=cap)
+        gamma_t: float = 20.0, rolling: str = "paper") -> LawParameters:
+    return LawParameters(kn=2e6, kt=2e6, gamma_n=gamma_n, gamma_t=gamma_t, mu=mu, model=model, cap=cap,
+                         rolling=rolling)
 
 
 def random_overlapping_state(seed: int, rows: int = 8, spacing: float = 0.82, noise: float = 0.04,

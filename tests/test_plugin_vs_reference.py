@@ -42,10 +42,12 @@ def test_setup_forces_match_reference(model, mu, cap):
 
 
 @pytest.mark.parametrize("model,mu", CASES)
-def test_one_step_history_update_matches_reference(model, mu):
-    """After one MD step: the history advanced by Eq. (rotation) and the forces agree."""
+@pytest.mark.parametrize("rolling", ["paper", "radius_weighted"])
+def test_one_step_history_update_matches_reference(model, mu, rolling):
+    """After one MD step: the history advanced by Eq. (rotation) (or its radius-weighted
+    variant) and the forces and torques agree."""
     state = random_overlapping_state(seed=5)
-    contact_law = law(model, mu)
+    contact_law = law(model, mu, rolling=rolling)
     dt = 1e-5
     lmp = lammps_with(state, contact_law, timestep=dt)
     lmp.command("run 1")
@@ -73,3 +75,20 @@ def test_one_step_history_update_matches_reference(model, mu):
         # the periodic boundary is evaluated from two images)
         mirrored = after.pair_tangential_displacement(pairs[:, ::-1])
         assert np.max(np.abs(mirrored - stored)) < 1e-14 * np.max(np.abs(stored))
+
+
+def test_radius_weighted_torques_use_each_grains_radius():
+    """With radius-weighted rolling the torque on each grain of a contact is -R F_t: the two
+    grains of a bidisperse contact get torques in the ratio of their radii."""
+    state = random_overlapping_state(seed=11)
+    contact_law = law("A", 1.0, rolling="radius_weighted")
+    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
+                                 state.box, state.pair_tangential_displacement(pairs), contact_law)
+    mixed = state.radii[pairs[:, 0]] != state.radii[pairs[:, 1]]
+    assert mixed.any()
+    ratio = contacts.torque_on_i[mixed] / contacts.torque_on_j[mixed]
+    assert np.allclose(ratio, state.radii[pairs[mixed, 0]] / state.radii[pairs[mixed, 1]], rtol=1e-12)
+    paper = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii, state.box,
+                              state.pair_tangential_displacement(pairs), law("A", 1.0))
+    assert np.array_equal(paper.torque_on_i, paper.torque_on_j)

@@ -39,12 +39,14 @@ def packing(tmp_path_factory, name: str, *settings: str, seed: int = 2):
     return params, read_packing(out)
 
 
-@pytest.fixture(scope="module", params=[("A", "1.0", "standard"), ("B", "1.0", "standard"),
-                                        ("A", "0.0", "standard"), ("A", "1.0", "friction_switch")],
-                ids=["modelA", "modelB", "frictionless", "switch"])
+@pytest.fixture(scope="module", params=[("A", "1.0", "standard", "paper"), ("B", "1.0", "standard", "paper"),
+                                        ("A", "0.0", "standard", "paper"), ("A", "1.0", "friction_switch", "paper"),
+                                        ("A", "1.0", "standard", "radius_weighted")],
+                ids=["modelA", "modelB", "frictionless", "switch", "radius_weighted"])
 def made(request, tmp_path_factory):
-    model, mu, protocol = request.param
-    return packing(tmp_path_factory, f"{model}{mu}{protocol}", f"model={model}", f"mu={mu}", f"protocol={protocol}")
+    model, mu, protocol, rolling = request.param
+    return packing(tmp_path_factory, f"{model}{mu}{protocol}{rolling}", f"model={model}", f"mu={mu}",
+                   f"protocol={protocol}", f"rolling={rolling}")
 
 
 def test_file_has_the_documented_layout(made):
@@ -123,7 +125,7 @@ def test_same_seed_gives_the_same_packing_bitwise(tmp_path_factory, made):
     """Determinism: rerunning a condition with its seed reproduces the packing bit for bit."""
     params, ds = made
     _, again = packing(tmp_path_factory, "again", f"model={ds.attrs['model']}", f"mu={ds.attrs['mu']}",
-                       f"protocol={ds.attrs['protocol']}")
+                       f"protocol={ds.attrs['protocol']}", f"rolling={ds.attrs['engine_rolling']}")
     for name in ("position", "force", "tangential_displacement"):
         assert np.array_equal(ds[name].values, again[name].values), name
 

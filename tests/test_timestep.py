@@ -26,17 +26,18 @@ def two_disks(overlap: float, speed: float = 0.0) -> DiskState:
                      box=(8.0, 6.0), velocities=np.array([[speed / 2, 0.0], [-speed / 2, 0.0]]))
 
 
-@pytest.mark.parametrize("model,mu", [("A", 1.0), ("B", 1.0), ("A", 0.0)])
-def test_contact_frequency_is_the_plugins(model, mu):
+@pytest.mark.parametrize("model,mu,rolling", [("A", 1.0, "paper"), ("B", 1.0, "paper"), ("A", 0.0, "paper"),
+                                              ("A", 1.0, "radius_weighted"), ("B", 1.0, "radius_weighted")])
+def test_contact_frequency_is_the_plugins(model, mu, rolling):
     """The Python frequency of the stiffest mode gives the plugin's collision time."""
     overlap = 2e-3
-    lmp = lammps_with(two_disks(overlap), law(model, mu=mu))
+    lmp = lammps_with(two_disks(overlap), law(model, mu=mu, rolling=rolling))
     lmp.command("thermo_style custom step c_contacts[1] vol")  # read_monitor needs only these columns here
     lmp.command("variable hm2d_collision_time internal 0.0")
     refresh(lmp)
     plugin = float(lmp.extract_variable("hm2d_collision_time"))
     lmp.close()
-    ours = math.pi / math.sqrt(contact_frequency_squared(overlap, *RADII, law(model, mu=mu)))
+    ours = math.pi / math.sqrt(contact_frequency_squared(overlap, *RADII, law(model, mu=mu, rolling=rolling)))
     assert ours == pytest.approx(plugin, rel=1e-12)
 
 

@@ -12,6 +12,12 @@ rotated by +pi/2; Delta = D_ij - |r_ij| > 0; R_ij = R_i R_j/(R_i + R_j)):
   Eq. (Ft): spring -k_t' sqrt(Delta R_ij) [1 + |u| - u^2] Dt with u = Dt/t*, t* = cap/k_t);
 * torque, Eq. (total): tau_ij = -(r_ij x F_t) . e_z / 2 = -|r_ij| F_t / 2, on i and on j.
 
+``rolling = "paper"`` is that law (Eq. rotation with the lever arm |r_ij|/2).  For a
+sensitivity test, ``"radius_weighted"`` is the convention of LAMMPS's and LIGGGHTS's
+granular styles, which the paper says it ran with: the contact point lies at R_i from
+i and R_j from j, so that v_t = v_ij . t_ij - (R_i w_i + R_j w_j) and the torques are
+tau_i = -R_i F_t on i and tau_j = -R_j F_t on j.
+
 F_ij is the force exerted by j on i.  Units: the study's (mass 1 per disk, lengths as
 the radii, time 1/sqrt(k_n) of the paper).  This module is the reference that the plugin
 is tested against and the code that turns a final LAMMPS state into the contact list
@@ -37,6 +43,7 @@ class LawParameters:
     mu: float  # Coulomb coefficient
     model: str  # "A" (abrupt Coulomb limit) or "B" (smooth, Eq. Ft)
     cap: str  # "elastic": mu k_n Delta; "total": mu (elastic + damping) normal force
+    rolling: str = "paper"  # "paper": lever |r_ij|/2 on both; "radius_weighted": R_i on i, R_j on j
 
 
 @dataclass
@@ -51,6 +58,8 @@ class Contacts:
     tangential_force: np.ndarray  # (nc,) F_t along t_ij
     tangential_displacement: np.ndarray  # (nc,) Delta^(t) after the update (and slip rescaling)
     sliding: np.ndarray  # (nc,) bool, |F_t| at the Coulomb limit
+    lever_i: np.ndarray | None = None  # (nc,) lever arm of the torque on i (None: |r_ij|/2, the paper's)
+    lever_j: np.ndarray | None = None  # (nc,) and on j
 
     @property
     def force(self) -> np.ndarray:
@@ -60,8 +69,19 @@ class Contacts:
 
     @property
     def torque(self) -> np.ndarray:
-        """tau_ij = -|r_ij| F_t / 2, applied to both i and j, (nc,)."""
-        return -0.5 * np.hypot(self.branch[:, 0], self.branch[:, 1]) * self.tangential_force
+        """tau_ij = -|r_ij| F_t / 2, applied to both i and j, (nc,) (the paper's law; with
+        ``radius_weighted`` rolling the mean of the torques on i and j)."""
+        return 0.5 * (self.torque_on_i + self.torque_on_j)
+
+    @property
+    def torque_on_i(self) -> np.ndarray:
+        lever = 0.5 * np.hypot(self.branch[:, 0], self.branch[:, 1]) if self.lever_i is None else self.lever_i
+        return -lever * self.tangential_force
+
+    @property
+    def torque_on_j(self) -> np.ndarray:
+        lever = 0.5 * np.hypot(self.branch[:, 0], self.branch[:, 1]) if self.lever_j is None else self.lever_j
+        return -lever * self.tangential_force
 
     def unit_vectors(self) -> tuple[np.ndarray, np.ndarray]:
         r = np.hypot(self.branch[:, 0], self.branch[:, 1])
@@ -126,7 +146,14 @@ def evaluate_contacts(
 
     vij = velocities[i] - velocities[j]
     vn = np.einsum("ij,ij->i", vij, n)
-    vt = np.einsum("ij,ij->i", vij, t) - 0.5 * (omegas[i] + omegas[j]) * r
+    if law.rolling == "paper":
+        lever_i = lever_j = None
+        vt = np.einsum("ij,ij->i", vij, t) - 0.5 * (omegas[i] + omegas[j]) * r
+    elif law.rolling == "radius_weighted":
+        lever_i, lever_j = radii[i], radii[j]
+        vt = np.einsum("ij,ij->i", vij, t) - (radii[i] * omegas[i] + radii[j] * omegas[j])
+    else:
+        raise ValueError(f"unknown rolling convention {law.rolling!r} (expected 'paper' or 'radius_weighted')")
 
     fn_elastic = kn * overlap
     fn = fn_elastic - 0.5 * gn * vn
@@ -155,7 +182,7 @@ def evaluate_contacts(
     else:
         raise ValueError(f"unknown contact model {law.model!r} (expected 'A' or 'B')")
     return Contacts(i=i, j=j, branch=branch, overlap=overlap, normal_force=fn,
-                    tangential_force=ft, tangential_displacement=s, sliding=sliding)
+                    tangential_force=ft, tangential_displacement=s, sliding=sliding, lever_i=lever_i, lever_j=lever_j)
 
 
 def net_force_and_torque(contacts: Contacts, n_particles: int) -> tuple[np.ndarray, np.ndarray]:
@@ -165,6 +192,6 @@ def net_force_and_torque(contacts: Contacts, n_particles: int) -> tuple[np.ndarr
     np.add.at(net, contacts.i, force)
     np.add.at(net, contacts.j, -force)
     torque = np.zeros(n_particles)
-    np.add.at(torque, contacts.i, contacts.torque)
-    np.add.at(torque, contacts.j, contacts.torque)
+    np.add.at(torque, contacts.i, contacts.torque_on_i)
+    np.add.at(torque, contacts.j, contacts.torque_on_j)
     return net, torque

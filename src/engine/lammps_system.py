@@ -50,7 +50,7 @@ def pair_style_command(law: LawParameters, checks: StabilityChecks) -> str:
     """The ``pair_style hertz/mindlin/2d`` command for these parameters."""
     return (
         f"pair_style {PAIR_STYLE} kn {float(law.kn)!r} kt {float(law.kt)!r} gamma_n {float(law.gamma_n)!r} "
-        f"gamma_t {float(law.gamma_t)!r} mu {float(law.mu)!r} model {law.model} cap {law.cap} "
+        f"gamma_t {float(law.gamma_t)!r} mu {float(law.mu)!r} model {law.model} cap {law.cap} rolling {law.rolling} "
         f"steps_per_collision {float(checks.steps_per_collision)!r} max_overlap {float(checks.max_overlap)!r} "
         f"check_every {int(checks.check_every)}"
     )

@@ -38,6 +38,7 @@ class EngineParameters:
     mu: float
     model: str
     coulomb_cap: str
+    rolling: str
     timestep: float
     adaptive_timestep: bool
     max_timestep: float
@@ -69,7 +70,8 @@ class EngineParameters:
     def law(self, mu: float | None = None) -> LawParameters:
         """Contact-law constants, optionally with another friction coefficient."""
         return LawParameters(kn=self.kn, kt=self.kt, gamma_n=self.gamma_n, gamma_t=self.gamma_t,
-                             mu=self.mu if mu is None else mu, model=self.model, cap=self.coulomb_cap)
+                             mu=self.mu if mu is None else mu, model=self.model, cap=self.coulomb_cap,
+                             rolling=self.rolling)
 
     def checks(self) -> StabilityChecks:
         return StabilityChecks(self.steps_per_collision, self.max_overlap, self.check_every)
@@ -94,6 +96,7 @@ class EngineParameters:
 _CHOICES = {
     "model": ("A", "B"),
     "coulomb_cap": ("elastic", "total"),
+    "rolling": ("paper", "radius_weighted"),
     "rate_measure": ("length", "area"),
     "relaxation": ("fixed", "adaptive"),
     "protocol": ("standard", "friction_switch"),

@@ -5,7 +5,8 @@ A contact of overlap Delta between disks i and j oscillates at most at the angul
 frequency of the stiffer of its two modes (as the plugin's check computes it):
 
     normal:      w^2 = (3/2) k_n' sqrt(Delta R_ij) (1/m_i + 1/m_j)
-    tangential:  w^2 = c k_t' sqrt(Delta R_ij) (1/m_i + 1/m_j + r_ij^2/4 (1/I_i + 1/I_j)),
+    tangential:  w^2 = c k_t' sqrt(Delta R_ij) (1/m_i + 1/m_j + r_ij^2/4 (1/I_i + 1/I_j))
+                 (R_i^2/I_i + R_j^2/I_j in place of the last term with radius-weighted rolling),
                  c = 1 (model A) or 4/3 (model B, Eq. Ft), only with friction,
 
 and lasts t_c = pi / w.  Two sources of overlap bound the next stretch: the overlaps
@@ -36,8 +37,10 @@ def contact_frequency_squared(overlap: float, radius_i: float, radius_j: float, 
     if law.mu > 0.0:
         branch = radius_i + radius_j - overlap
         inverse_inertia = 2.0 / (mass * radius_i**2) + 2.0 / (mass * radius_j**2)
+        # lever^2 / I summed over the two grains: |r_ij|/2 (paper) or R_i, R_j (radius weighted)
+        rotation = 4.0 / mass if law.rolling == "radius_weighted" else 0.25 * branch**2 * inverse_inertia
         factor = 4.0 / 3.0 if law.model == "B" else 1.0
-        omega2 = max(omega2, factor * law.kt * root * (inverse_mass + 0.25 * branch**2 * inverse_inertia))
+        omega2 = max(omega2, factor * law.kt * root * (inverse_mass + rotation))
     return omega2
 
 

@@ -47,7 +47,7 @@ inline int new_slot(double *partners, double *shear, double tag)
 
 PairHertzMindlin2D::PairHertzMindlin2D(LAMMPS *lmp) :
     Pair(lmp), kn_(-1.0), kt_(-1.0), gamman_(0.0), gammat_(0.0), mu_(-1.0), model_(-1),
-    cap_total_(0), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
+    cap_total_(0), rolling_radius_(0), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
     local_max_omega2_(0.0), local_max_overlap_(0.0), local_nonfinite_(0), idx_partner_(-1),
     idx_shear_(-1), list_synced_(false), fix_id_("HM2D_HISTORY"), sync_fix_id_("HM2D_SYNC")
 {
@@ -80,7 +80,8 @@ void PairHertzMindlin2D::allocate()
 }
 
 /* pair_style hertz/mindlin/2d kn K kt K gamma_n G gamma_t G mu MU model A|B
- *            [cap elastic|total] [steps_per_collision N] [max_overlap X]
+ *            [cap elastic|total] [rolling paper|radius_weighted]
+ *            [steps_per_collision N] [max_overlap X]
  *            [check_every N]
  * Issuing it again with the same style only changes the settings: the contact
  * history is kept (used by the friction-switch protocol). */
@@ -105,6 +106,11 @@ void PairHertzMindlin2D::settings(int narg, char **arg)
       if (c == "elastic") cap_total_ = 0;
       else if (c == "total") cap_total_ = 1;
       else error->all(FLERR, "pair_style hertz/mindlin/2d: cap must be 'elastic' or 'total', not '{}'", c);
+    } else if (key == "rolling") {
+      const std::string c = val;
+      if (c == "paper") rolling_radius_ = 0;
+      else if (c == "radius_weighted") rolling_radius_ = 1;
+      else error->all(FLERR, "pair_style hertz/mindlin/2d: rolling must be 'paper' or 'radius_weighted', not '{}'", c);
     } else if (key == "steps_per_collision") steps_per_collision_ = utils::numeric(FLERR, val, false, lmp);
     else if (key == "max_overlap") max_overlap_ = utils::numeric(FLERR, val, false, lmp);
     else if (key == "check_every") check_every_ = utils::inumeric(FLERR, val, false, lmp);
@@ -227,7 +233,10 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
 
       const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1];
       const double vn = vx * nx + vy * ny;
-      const double vt = vx * tx + vy * ty - 0.5 * (omega[i][2] + omega[j][2]) * r;    // Eq. (rotation)
+      // Eq. (rotation): lever |r_ij|/2 on both (paper), or R_i and R_j (LAMMPS convention)
+      const double spin = rolling_radius_ ? radius[i] * omega[i][2] + radius[j] * omega[j][2]
+                                          : 0.5 * (omega[i][2] + omega[j][2]) * r;
+      const double vt = vx * tx + vy * ty - spin;
 
       const double fn_el = knc * overlap;
       const double fn = fn_el - 0.5 * gnc * vn;
@@ -271,23 +280,27 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
       }
 
       const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // F_ij, force on i from j
-      const double tau = -0.5 * r * fs;                              // Eq. (total), on both
+      // Eq. (total): -|r_ij| F_t / 2 on both (paper), or -R_i F_t on i and -R_j F_t on j
+      const double tau_i = rolling_radius_ ? -radius[i] * fs : -0.5 * r * fs;
+      const double tau_j = rolling_radius_ ? -radius[j] * fs : tau_i;
       {
         f[i][0] += fx;
         f[i][1] += fy;
-        torque[i][2] += tau;
+        torque[i][2] += tau_i;
       }
       if (j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
-        torque[j][2] += tau;
+        torque[j][2] += tau_j;
       }
 
       if (check_now) {    // contact frequencies for the timestep check
         const double inv_m = 1.0 / rmass[i] + 1.0 / rmass[j];
         const double inv_i = 2.0 / (rmass[i] * radius[i] * radius[i]) + 2.0 / (rmass[j] * radius[j] * radius[j]);
         double omega2 = 1.5 * knc * inv_m;    // d(F_n)/d(Delta) = 3/2 k_n
-        if (mu_ > 0.0) omega2 = MAX(omega2, (model_ == 1 ? 4.0 / 3.0 : 1.0) * ktc * (inv_m + 0.25 * r * r * inv_i));
+        // tangential mode: lever^2 / I of each grain, |r_ij|/2 (paper) or R (radius weighted)
+        const double rot = rolling_radius_ ? 2.0 / rmass[i] + 2.0 / rmass[j] : 0.25 * r * r * inv_i;
+        if (mu_ > 0.0) omega2 = MAX(omega2, (model_ == 1 ? 4.0 / 3.0 : 1.0) * ktc * (inv_m + rot));
         local_max_omega2_ = MAX(local_max_omega2_, omega2);
         local_max_overlap_ = MAX(local_max_overlap_, overlap / MIN(radius[i], radius[j]));
       }

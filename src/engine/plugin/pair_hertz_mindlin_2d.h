@@ -7,6 +7,8 @@
  *                model A: |F_t| capped at mu F_n, history rescaled (slip)        Eq. (Coulomb)
  *                model B: smooth approach to the cap                             Eq. (Ft)
  *   torque:      tau_ij = -(r_ij x F_t) . e_z / 2, the same on i and j          Eq. (total)
+ *   (option `rolling radius_weighted`: R_i w_i + R_j w_j in the history and torques
+ *    -R_i F_t on i, -R_j F_t on j, the convention of LAMMPS's granular styles)
  *
  * History.  The scalar history Dt is symmetric in (i, j).  During a run it lives in
  * an array parallel to the neighbour list (read and written in order, as LAMMPS's
@@ -52,6 +54,7 @@ class PairHertzMindlin2D : public Pair {
   double mu_;                 // Coulomb coefficient
   int model_;                 // 0 = model A (abrupt), 1 = model B (smooth, Eq. Ft)
   int cap_total_;             // 1: cap uses elastic + damping normal force, 0: elastic only
+  int rolling_radius_;        // 0: paper, lever |r_ij|/2; 1: lever R_i, R_j (LAMMPS/LIGGGHTS)
   double steps_per_collision_;    // minimum MD steps per Hertz collision
   double max_overlap_;            // largest overlap / smaller radius before "runaway"
   int check_every_;               // steps between global stability checks
