@@ -62,6 +62,8 @@ def test_file_has_the_documented_layout(made):
         assert name in ds.attrs, name
     assert ds.sizes["particle"] == N
     assert ds.attrs["Conventions"] == "CF-1.10" and "10.1103/PhysRevB.103.054110" in ds.attrs["references"]
+    deck = ds.attrs["lammps_input"]  # the input deck: the commands that defined the system
+    assert "pair_style hertz/mindlin/2d" in deck and "fix hm_drag all viscous" in deck and "\nrun " not in deck
 
 
 def test_final_state_is_in_mechanical_equilibrium(made):
@@ -225,3 +227,13 @@ def test_a_checkpoint_keeps_the_state_before_the_last_stage(tmp_path):
     assert loaded.box_low == snapshot.box_low and loaded.box_high == snapshot.box_high
     with pytest.raises(CheckpointError, match="written for other parameters"):
         Checkpoint(tmp_path / "ckpt", "other", rank=0).load()
+
+
+def test_a_data_file_for_ovito_on_request(tmp_path):
+    from engine.simulate import main
+
+    data = tmp_path / "packing.data"
+    assert main(["--n-particles", "32", "--seed", "1", "--out", str(tmp_path / "p.nc"), "--config", str(FAST),
+                 "--write-data", str(data), "--quiet"]) == 0
+    text = data.read_text()
+    assert "32 atoms" in text and "Atoms # sphere" in text

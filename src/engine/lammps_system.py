@@ -46,6 +46,35 @@ class Monitor:
     collision_time: float  # Hertz collision time at the last stability check of the run (0: no contact)
 
 
+# the protocol's schedule: many short runs, recorded in the packing file's trace instead
+SCHEDULE_COMMANDS = ("run ", "timestep ", f"variable {COLLISION_TIME_VARIABLE} ", "fix hm_deform ", "unfix hm_deform",
+                     "velocity all set", "set group all omega")
+
+
+def start_input_deck(lmp) -> None:
+    """Record from now on the commands that define the system (not the schedule's runs)."""
+    lmp.hm2d_input_deck = ["# LAMMPS commands issued by src/engine/lammps_system.py; atoms, velocities and",
+                           "# contact histories are set through the library interface (create_atoms, scatter);",
+                           "# the schedule's run/timestep/deform commands are the packing file's trace"]
+
+
+def input_deck(lmp) -> str:
+    return "\n".join(getattr(lmp, "hm2d_input_deck", []))
+
+
+def command(lmp, text: str) -> None:
+    """``lmp.command(text)``, recorded in the input deck unless it is part of the schedule."""
+    lmp.command(text)
+    deck = getattr(lmp, "hm2d_input_deck", None)
+    if deck is not None and not text.startswith(SCHEDULE_COMMANDS):
+        deck.append(text)
+
+
+def write_data(lmp, path) -> None:
+    """A LAMMPS data file of the current state (readable by OVITO)."""
+    command(lmp, f"write_data {path}")
+
+
 def pair_style_command(law: LawParameters, checks: StabilityChecks) -> str:
     """The ``pair_style hertz/mindlin/2d`` command for these parameters."""
     return (
@@ -73,7 +102,7 @@ def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityCh
     radii_types = np.unique(state.radii)
     types = np.searchsorted(radii_types, state.radii) + 1
     n = state.n_particles
-    for command in (
+    for text in (
         "units lj",
         "dimension 2",
         "atom_style sphere",
@@ -85,13 +114,13 @@ def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityCh
         f"create_box {len(radii_types)} cell",
         _HISTORY_FIX_COMMAND,
     ):
-        lmp.command(command)
+        command(lmp, text)
     positions = np.zeros((n, 3))
     positions[:, :2] = np.mod(state.positions, state.box)
     lmp.create_atoms(n, list(range(1, n + 1)), [int(t) for t in types], positions.ravel().tolist())
     for t, radius in enumerate(radii_types, start=1):
-        lmp.command(f"set type {t} diameter {float(2.0 * radius)!r}")
-    lmp.command("set type * mass 1.0")
+        command(lmp, f"set type {t} diameter {float(2.0 * radius)!r}")
+    command(lmp, "set type * mass 1.0")
     write_dynamic_state(lmp, state)
     define_dynamics(lmp, law, checks, timestep, integrate_rotation)
 
@@ -99,26 +128,26 @@ def create_system(lmp, state: DiskState, law: LawParameters, checks: StabilityCh
 def define_dynamics(lmp, law: LawParameters, checks: StabilityChecks, timestep: float,
                     integrate_rotation: bool = True) -> None:
     """Contact law, neighbour lists, integrator and the computes the driver reads."""
-    lmp.command(pair_style_command(law, checks))
-    lmp.command("pair_coeff * *")
-    lmp.command("neighbor 0.1 bin")  # skin [length]: a tenth of the small diameter's scale
-    lmp.command("neigh_modify delay 0 every 1 check yes")
+    command(lmp, pair_style_command(law, checks))
+    command(lmp, "pair_coeff * *")
+    command(lmp, "neighbor 0.1 bin")  # skin [length]: a tenth of the small diameter's scale
+    command(lmp, "neigh_modify delay 0 every 1 check yes")
     # nve/sphere with 'disc': moment of inertia m R^2 / 2; nve alone freezes rotation
-    lmp.command("fix integrate all nve/sphere disc" if integrate_rotation else "fix integrate all nve")
-    lmp.command("fix planar all enforce2d")
+    command(lmp, "fix integrate all nve/sphere disc" if integrate_rotation else "fix integrate all nve")
+    command(lmp, "fix planar all enforce2d")
     set_timestep(lmp, timestep)
-    lmp.command(f"compute contacts all pair {PAIR_STYLE}")
-    lmp.command("compute virial_pressure all pressure NULL virial")
-    lmp.command(f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
+    command(lmp, f"compute contacts all pair {PAIR_STYLE}")
+    command(lmp, "compute virial_pressure all pressure NULL virial")
+    command(lmp, f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
 
 
 def set_contact_law(lmp, law: LawParameters, checks: StabilityChecks) -> None:
     """Change the contact law's settings (the friction switch); the history is kept."""
-    lmp.command(pair_style_command(law, checks))
+    command(lmp, pair_style_command(law, checks))
 
 
 def set_timestep(lmp, timestep: float) -> None:
-    lmp.command(f"timestep {float(timestep)!r}")
+    command(lmp, f"timestep {float(timestep)!r}")
 
 
 def define_monitors(lmp, damping: float, spin_damping: float) -> None:
@@ -126,7 +155,7 @@ def define_monitors(lmp, damping: float, spin_damping: float) -> None:
 
     ``damping`` [mass/time]: drag -gamma v on velocities; ``spin_damping``: drag on spins
     (LAMMPS ``fix viscous/sphere``)."""
-    for command in (
+    for text in (
         "variable hm_f atom sqrt(fx*fx+fy*fy)",
         "compute hm_spin all property/atom tqz omegaz",
         "variable hm_t atom abs(c_hm_spin[1])",
@@ -141,21 +170,21 @@ def define_monitors(lmp, damping: float, spin_damping: float) -> None:
         f"fix hm_drag all viscous {float(damping)!r}",
         f"fix hm_spin_drag all viscous/sphere {float(spin_damping)!r}",
     ):
-        lmp.command(command)
+        command(lmp, text)
 
 
 def run(lmp, steps: int) -> None:
     """``steps`` MD steps; the collision time of this run's checks is read by :func:`read_monitor`."""
-    lmp.command(f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
-    lmp.command(f"run {int(steps)}")
+    command(lmp, f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
+    command(lmp, f"run {int(steps)}")
 
 
 def deform_and_run(lmp, factor: float, steps: int) -> None:
     """Scale both cell sides by ``factor`` uniformly over ``steps`` MD steps (positions
     remapped affinely), then remove the deformation."""
-    lmp.command(f"fix hm_deform all deform 1 x scale {float(factor)!r} y scale {float(factor)!r} remap x")
+    command(lmp, f"fix hm_deform all deform 1 x scale {float(factor)!r} y scale {float(factor)!r} remap x")
     run(lmp, steps)
-    lmp.command("unfix hm_deform")
+    command(lmp, "unfix hm_deform")
 
 
 def read_monitor(lmp) -> Monitor:
@@ -169,18 +198,18 @@ def read_monitor(lmp) -> Monitor:
 
 def refresh(lmp) -> None:
     """Evaluate forces and monitors of the current state without moving it."""
-    lmp.command("run 0")
+    command(lmp, "run 0")
 
 
 def stop_motion(lmp) -> None:
     """Zero velocities and spins, then evaluate the forces of the static state."""
-    lmp.command("velocity all set 0.0 0.0 0.0")
-    lmp.command("set group all omega 0.0 0.0 0.0")
+    command(lmp, "velocity all set 0.0 0.0 0.0")
+    command(lmp, "set group all omega 0.0 0.0 0.0")
     refresh(lmp)
 
 
 def write_restart(lmp, path) -> None:
-    lmp.command(f"write_restart {path}")
+    command(lmp, f"write_restart {path}")
 
 
 class BlowUpError(RuntimeError):
@@ -223,10 +252,10 @@ def restore_system(lmp, restart_file, law: LawParameters, checks: StabilityCheck
 
     The contact histories come back with the ``fix property/atom`` that holds them,
     which must be defined again, with the same ID, right after ``read_restart``."""
-    lmp.command(f"read_restart {restart_file}")
-    lmp.command(_HISTORY_FIX_COMMAND)
-    lmp.command("newton off")
-    lmp.command("comm_modify vel yes")
+    command(lmp, f"read_restart {restart_file}")
+    command(lmp, _HISTORY_FIX_COMMAND)
+    command(lmp, "newton off")
+    command(lmp, "comm_modify vel yes")
     define_dynamics(lmp, law, checks, timestep)
 
 
@@ -298,7 +327,7 @@ def take_snapshot(lmp) -> Snapshot:
 def restore_snapshot(lmp, snapshot: Snapshot) -> None:
     """Put the system back bit for bit into the state of ``snapshot`` (same atoms)."""
     (xlo, ylo), (xhi, yhi) = snapshot.box_low, snapshot.box_high
-    lmp.command(f"change_box all x final {xlo!r} {xhi!r} y final {ylo!r} {yhi!r} units box")
+    command(lmp, f"change_box all x final {xlo!r} {xhi!r} y final {ylo!r} {yhi!r} units box")
     lmp.scatter("x", 1, 3, _double_array(snapshot.positions))
     lmp.scatter("image", 0, 1, _int_array(snapshot.images))
     lmp.scatter("v", 1, 3, _double_array(snapshot.velocities))

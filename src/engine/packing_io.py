@@ -78,6 +78,7 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "wall_seconds": float(result.wall_seconds),
         "lammps_version": result.lammps_version,
         "software_version": __version__,
+        "lammps_input": result.input_deck,
         "sign_conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
     }
     attrs.update({f"engine_{k}": (v if not isinstance(v, bool) else int(v)) for k, v in params.as_dict().items()})

@@ -49,6 +49,8 @@ from .params import EngineParameters
 from .state import DiskState, PackingResult, Snapshot, StageRecord
 from .timestep import adaptive_timestep, max_squeeze_time
 
+FRICTIONLESS_JAMMING = 0.84  # phi_J of bidisperse disks (O'Hern et al. 2003): an upper bound for the progress line
+
 
 class ProtocolError(RuntimeError):
     """The protocol could not reach a valid packing; the message says why."""
@@ -141,6 +143,7 @@ class JammingProtocol:
         self.progress.mu_now = 0.0 if p.protocol == "friction_switch" else p.mu
         self.progress.timestep = p.timestep
         self.progress.strain_cap = p.stage_strain
+        system.start_input_deck(self.lmp)
         system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
         system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
         self._disk_area = float(np.pi * np.sum(state.radii**2))
@@ -149,6 +152,7 @@ class JammingProtocol:
     def _resume(self, saved: dict) -> None:
         self.progress = Progress(**saved)
         p = self.params
+        system.start_input_deck(self.lmp)
         system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),
                               self.progress.timestep)
         system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
@@ -257,10 +261,20 @@ class JammingProtocol:
         if self.verbose:
             elapsed = self.progress.wall_seconds + time.perf_counter() - self._clock
             log(f"cycle {record.cycle:4d} {kind:8s} strain {strain:9.3g} phi {record.packing_fraction:.5f} "
+                f"{self._remaining(record.packing_fraction, elapsed)}"
                 f"P {record.pressure:<10.5g} contacts {record.contacts:5.0f} sliding {record.sliding:4.0f} "
                 f"residual {record.residual:9.3g} max speed {record.max_speed:9.3g} mu {record.mu:g} "
                 f"dt {record.timestep:.3g} steps {steps:8d} total {self.progress.md_steps:10d} "
                 f"wall {elapsed:8.1f} s", self.rank)
+
+    def _remaining(self, packing_fraction: float, elapsed: float) -> str:
+        """Progress for long runs: a lower bound on the wall time to phi = 0.84 (frictionless
+        jamming) at the pace so far; the jamming region and the final relaxation add to it."""
+        strain_done = self.progress.log_strain
+        strain_left = 0.5 * math.log(FRICTIONLESS_JAMMING / packing_fraction) if packing_fraction > 0 else 0.0
+        if strain_done <= 0 or strain_left <= 0:
+            return "(eta -) "
+        return f"(eta >= {elapsed * strain_left / strain_done:6.0f} s) "
 
     # ----- the schedule -------------------------------------------------------------
     def _before_switch(self) -> bool:
@@ -463,4 +477,5 @@ class JammingProtocol:
             max_relaxed_pressure=float(progress.max_relaxed_pressure),
             switch_packing_fraction=(float(progress.switch_packing_fraction)
                                      if progress.switch_packing_fraction is not None else float("nan")),
+            input_deck=system.input_deck(self.lmp),
         )

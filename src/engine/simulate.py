@@ -2,7 +2,7 @@
 
     python -m engine.simulate --n-particles 1000 --seed 3 --out packing.nc \\
         [--config study.yaml] [--engine-json '{"mu": 0}'] [--set mu=0 --set model=B ...]
-        [--checkpoint-dir DIR]
+        [--checkpoint-dir DIR] [--write-data packing.data] [--quiet]
 
 Runs on MPI ranks too: ``mpiexec -n 4 python -m engine.simulate ...`` (rank 0 writes).
 Engine parameters come from ``config/engine.yaml``, updated by the ``engine:`` section
@@ -50,12 +50,14 @@ def parameters_from_args(config: Path | None, settings: list[str], engine_json: 
 
 
 def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Path,
-                 checkpoint_dir: Path | None = None, verbose: bool = True, start=None) -> None:
+                 checkpoint_dir: Path | None = None, verbose: bool = True, start=None,
+                 data_file: Path | None = None) -> None:
     """Run the protocol and write the packing file ``out`` (rank 0).
 
     ``start`` (a :class:`~engine.state.DiskState`) replaces the seeded random
-    start; it is validated first."""
-    from .lammps_system import explain_blow_up, is_timestep_failure
+    start; it is validated first.  ``data_file``: also a LAMMPS data file of the final
+    packing (for OVITO)."""
+    from .lammps_system import explain_blow_up, is_timestep_failure, write_data
     from .packing_io import packing_dataset, write_atomically
     from .protocol import JammingProtocol
     from .runtime import refuse_if_too_large, start_lammps
@@ -75,6 +77,8 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
             if rank == 0 and checkpoint_dir is not None and is_timestep_failure(failure):
                 shutil.rmtree(checkpoint_dir, ignore_errors=True)  # a resumed run would fail the same way
             raise failure from None
+        if data_file is not None:
+            write_data(lmp, data_file)
         if rank == 0:
             write_atomically(packing_dataset(result, params, seed), out)
             if checkpoint_dir is not None:
@@ -125,6 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--engine-json", help="JSON object of engine overrides (applied after --config)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--checkpoint-dir", type=Path)
+    parser.add_argument("--write-data", type=Path, help="also a LAMMPS data file of the packing (OVITO reads it)")
     parser.add_argument("--quiet", action="store_true")
     args = parser.parse_args(argv)
     try:
@@ -134,7 +139,8 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--seed {args.seed}: must be a non-negative integer")
         check_output_path(args.out)
         params = parameters_from_args(args.config, args.set, args.engine_json)
-        make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet)
+        make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet,
+                     data_file=args.write_data)
     except Exception as error:  # expected failures: one clear line, no traceback, no output file
         if not expected_failure(error):
             raise

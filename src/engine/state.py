@@ -122,3 +122,4 @@ class PackingResult:
     jamming_packing_fraction: float  # phi of the first jammed relaxed state
     max_relaxed_pressure: float  # largest P of a relaxed state kept on the way (compression only)
     switch_packing_fraction: float = float("nan")  # friction_switch: phi where mu was restored
+    input_deck: str = ""  # the LAMMPS commands that defined the system (lammps_system.input_deck)
