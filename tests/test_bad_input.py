@@ -157,3 +157,12 @@ def test_quiet_prints_nothing(tmp_path, capsys):
                  "--quiet"]) == 0
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err == ""
+
+
+def test_the_spectrum_cli_refuses_a_bad_n_max(tmp_path, capsys):
+    from analysis.spectrum_file import main as spectrum_main
+
+    with pytest.raises(SystemExit) as stop:
+        spectrum_main([str(tmp_path / "p.nc"), str(tmp_path / "s.nc"), "--n-max", "0"])
+    assert stop.value.code == 2 and "--n-max 0: must be at least 1" in capsys.readouterr().err
+    assert_no_output(tmp_path)

@@ -53,3 +53,16 @@ def test_ensemble_refuses_mixed_conditions():
     b[0].attrs["mu"] = 0.0
     with pytest.raises(ValueError, match="disagree on mu"):
         ensemble_dataset(a + b, (0.3, 3.5), (1.0, 4.0), resamples=10)
+
+
+def test_an_ensemble_of_few_samples_warns(tmp_path, capsys):
+    from analysis.ensemble import main as ensemble_main
+
+    paths = []
+    for i, ds in enumerate(spectra(2)):
+        paths.append(tmp_path / f"s{i}.nc")
+        ds.to_netcdf(paths[-1])
+    status = ensemble_main([*map(str, paths), "--out", str(tmp_path / "e.nc"), "--nu-shells", "1", "3",
+                            "--eta-window-fraction", "0.1", "0.25", "--resamples", "20"])
+    err = capsys.readouterr().err
+    assert status == 0 and "2 samples: bootstrap intervals over so few samples are unreliable" in err
