@@ -166,3 +166,11 @@ def test_the_spectrum_cli_refuses_a_bad_n_max(tmp_path, capsys):
         spectrum_main([str(tmp_path / "p.nc"), str(tmp_path / "s.nc"), "--n-max", "0"])
     assert stop.value.code == 2 and "--n-max 0: must be at least 1" in capsys.readouterr().err
     assert_no_output(tmp_path)
+
+
+def test_the_engine_defaults_are_config_engine_yaml():
+    """One home for the defaults: the package's engine.yaml is config/engine.yaml itself."""
+    from engine.params import DEFAULTS_FILE
+
+    root = Path(__file__).resolve().parents[1]
+    assert DEFAULTS_FILE.read_bytes() == (root / "config" / "engine.yaml").read_bytes()

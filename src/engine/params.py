@@ -18,7 +18,9 @@ import yaml
 from .contact_law import LawParameters
 from .state import StabilityChecks
 
-DEFAULTS_FILE = Path(__file__).resolve().parents[2] / "config" / "engine.yaml"
+# config/engine.yaml, reached through the package (src/engine/engine.yaml links to it, and
+# a built wheel carries a copy), so that a non-editable install finds its defaults
+DEFAULTS_FILE = Path(__file__).with_name("engine.yaml")
 
 
 class ConfigError(ValueError):
