@@ -76,7 +76,11 @@ relaxation: adaptive        # "fixed": every relaxation lasts relaxation_time (p
                             # max_relaxation_time
 relaxation_time: 50.0       # [time] one relaxation stage, fixed schedule (paper: 5e5 MD steps)
 check_interval: 1000        # [steps] between convergence checks and timestep updates
-max_relaxation_time: 200.0  # [time] adaptive: cap on one relaxation stage (2e6 steps at 1e-4)
+max_relaxation_time: 50.0   # [time] adaptive: cap on one relaxation stage, the paper's fixed duration:
+                            # an adaptive relaxation is never longer than the paper's and shorter
+                            # when its purpose is met.  Measured (N = 16000, paper's rate, cap 200):
+                            # a frictional state at P = 8 crept to P = 2.7 over 200 time units
+                            # without settling (residual 0.5), 470 s of wall time for nothing
 overshoot_time: 10.0        # [time] adaptive: a relaxation still above the target window after this
                             # long (10 damping times 1/global_damping) ends and its stage is undone;
                             # measured (N = 1024, paper's rate): frictional states at P ~ 100 can
