@@ -15,7 +15,8 @@ schedule:
 timestep_control: {sizes: [32], seeds: 2, fixed_timestep: 1.0e-4, engine: {}}
 rate: {size: 32, seeds: 2, points: {x100: {strain_rate: 0.05, initial_packing_fraction: 0.45},
                                     mu0_x100: {strain_rate: 0.05, initial_packing_fraction: 0.45, mu: 0.0}}}
-paper_scale: {n: 64, seed: 1, ranks: 2, goal_seconds: 3600, engine: {}}
+paper_scale: {n: 64, seed: 1, ranks: 2, goal_seconds: 3600,
+              engine: {strain_rate: 0.05, stage_strain: 0.01, initial_packing_fraction: 0.45, global_damping: 5.0}}
 tolerance:
   values: [1.0e-6, 1.0e-8]
 extreme: {seeds: 1, points: {mu10_B: {mu: 10.0, model: B}}}
