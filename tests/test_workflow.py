@@ -214,8 +214,10 @@ def test_ci_study_end_to_end(project):
     # nothing to do a second time
     again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
     assert "Nothing to be done" in again.stdout + again.stderr
-    # touching one figure's module redraws that figure only
-    os.utime(project / "src" / "analysis" / "figures" / "fig4_off_diagonal.py")
+    # editing one figure's module redraws that figure only (Snakemake compares checksums:
+    # touching alone is no edit)
+    module = project / "src" / "analysis" / "figures" / "fig4_off_diagonal.py"
+    module.write_text(module.read_text() + "# edited\n")
     touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
     assert "results/figures/fig4_off_diagonal.pdf" in touched.stdout
     assert re.search(r"^figure +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
