@@ -9,27 +9,19 @@ with open(os.path.join(workflow.basedir, config["benchmarks_config"])) as handle
 BENCH_DIR = "results/benchmarks"
 
 
-def bench_base_engine():
-    """The study's engine settings for the benchmark condition (engine.yaml fills the rest)."""
-    from engine.params import engine_parameters
-
-    settings = dict(config["engine"])
-    settings.update(BENCH["condition"])
-    return engine_parameters(settings).as_dict()
+# the study's engine settings for the benchmark condition (engine.yaml fills the rest)
+BENCH_BASE_ENGINE = workflow_engine(config["engine"] | BENCH["condition"])
 
 
 def paper_engine(overrides):
     """config/engine.yaml (the paper's protocol) for the benchmark condition, with ``overrides``;
     nothing of the study's engine section."""
-    from engine.params import engine_parameters
-
-    defaults = Path(workflow.basedir) / "config" / "engine.yaml"
-    return engine_parameters(BENCH["condition"] | overrides, defaults_file=defaults).as_dict()
+    return workflow_engine(BENCH["condition"] | overrides)
 
 
 def timestep_point(dt, checked=True):
     """A fixed timestep dt; the schedule is physical (per unit time), so nothing else changes."""
-    point = {"timestep": dt, "adaptive_timestep": False, "max_timestep": max(dt, bench_base_engine()["max_timestep"])}
+    point = {"timestep": dt, "adaptive_timestep": False, "max_timestep": max(dt, BENCH_BASE_ENGINE["max_timestep"])}
     if not checked:
         point["steps_per_collision"] = 1e-6
     return point
@@ -74,9 +66,7 @@ NO_REFERENCE = ("extreme",)  # sweeps whose points are other physics, not approx
 
 
 def point_engine(wildcards):
-    settings = bench_base_engine()
-    settings.update(SWEEPS[wildcards.sweep][wildcards.point][0])
-    return json.dumps(settings, sort_keys=True)
+    return json.dumps(BENCH_BASE_ENGINE | SWEEPS[wildcards.sweep][wildcards.point][0], sort_keys=True)
 
 
 def sweep_records(sweep):

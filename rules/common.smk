@@ -42,19 +42,23 @@ def ensemble_path(condition, n):
     return f"results/ensembles/{condition}/N{n}.nc"
 
 
-def condition_engine(condition):
-    """Every engine parameter of a condition: config/engine.yaml, the study's `engine:`
-    overrides, then the condition's mu, model and protocol; validated (a bad key or
-    value stops the workflow here, before any job, naming it)."""
+def workflow_engine(settings):
+    """Every engine parameter: this workflow's own config/engine.yaml (whichever copy of the
+    engine is installed) updated by ``settings``, validated; a bad key or value stops the
+    workflow here, before any job, naming it."""
     from engine.params import ConfigError, engine_parameters
 
-    c = CONDITIONS[condition]
-    settings = dict(config["engine"])
-    settings.update(mu=c["mu"], model=c["model"], protocol=c["protocol"])
-    try:  # this workflow's own config/engine.yaml, whichever copy of the engine is installed
+    try:
         return engine_parameters(settings, defaults_file=Path(workflow.basedir) / "config" / "engine.yaml").as_dict()
     except ConfigError as error:
         raise ValueError(f"config: {error}") from None
+
+
+def condition_engine(condition):
+    """A condition's engine parameters: the study's `engine:` overrides, then the
+    condition's mu, model and protocol."""
+    c = CONDITIONS[condition]
+    return workflow_engine(config["engine"] | {"mu": c["mu"], "model": c["model"], "protocol": c["protocol"]})
 
 
 def check_engine_section():
