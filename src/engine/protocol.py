@@ -47,7 +47,7 @@ from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
 from .state import DiskState, PackingResult, Snapshot, StageRecord
-from .timestep import adaptive_timestep, max_squeeze_time
+from .timestep import adaptive_timestep, approach_speed, max_squeeze_time
 
 FRICTIONLESS_JAMMING = 0.84  # phi_J of bidisperse disks (O'Hern et al. 2003): an upper bound for the progress line
 
@@ -146,8 +146,12 @@ class JammingProtocol:
         system.start_input_deck(self.lmp)
         system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
         system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
-        self._disk_area = float(np.pi * np.sum(state.radii**2))
-        self._radii = tuple(float(r) for r in np.unique(state.radii))
+        self._remember_radii(state.radii)
+
+    def _remember_radii(self, radii: np.ndarray) -> None:
+        """The disks' total area (for the packing fraction) and the distinct radii (for the timestep)."""
+        self._disk_area = float(np.pi * np.sum(radii**2))
+        self._radii = tuple(float(r) for r in np.unique(radii))
 
     def _resume(self, saved: dict) -> None:
         self.progress = Progress(**saved)
@@ -156,9 +160,7 @@ class JammingProtocol:
         system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),
                               self.progress.timestep)
         system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
-        radii = system.read_state(self.lmp).radii
-        self._disk_area = float(np.pi * np.sum(radii**2))
-        self._radii = tuple(float(r) for r in np.unique(radii))
+        self._remember_radii(system.read_state(self.lmp).radii)
         if self.verbose:
             log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})",
                 self.rank)
@@ -188,7 +190,7 @@ class JammingProtocol:
         if not self.params.adaptive_timestep:
             return math.inf
         affine = self.params.affine_speed()
-        return max_squeeze_time(2.0 * reading.monitor.max_speed + affine, affine, self._radii, self.params.kn)
+        return max_squeeze_time(approach_speed(reading.monitor.max_speed, affine), affine, self._radii, self.params.kn)
 
     def _set_timestep(self, dt: float) -> None:
         if dt != self.progress.timestep:
@@ -325,9 +327,9 @@ class JammingProtocol:
         progress.pop("trace")
         self.before_stage = (system.take_snapshot(self.lmp), progress)
 
-    def _roll_back(self, reading: Reading, tried: float) -> None:
+    def _roll_back(self, reading: Reading, tried: float) -> Reading:
         """Undo the last stage (of strain ``tried``): restore the state before it and
-        retry with a smaller strain cap."""
+        retry with a smaller strain cap; returns the reading of the restored state."""
         snapshot, saved = self.before_stage
         now = self.progress
         self.progress = Progress(**copy.deepcopy(saved), trace=now.trace)
@@ -338,7 +340,9 @@ class JammingProtocol:
         system.set_contact_law(self.lmp, self.params.law(self.progress.mu_now), self.params.checks())
         system.restore_snapshot(self.lmp, snapshot)
         system.refresh(self.lmp)
-        self._record("rollback", self._read(), 0, strain=0.0)
+        restored = self._read()
+        self._record("rollback", restored, 0, strain=0.0)
+        return restored
 
     def _cycle(self, fixed: bool) -> Reading:
         """One compression stage and its relaxation; kept, or rolled back if it overshoots."""
@@ -353,8 +357,7 @@ class JammingProtocol:
         self._record("relax", reading, steps)
         jammed = self._jammed(reading)
         if reading.pressure > self._upper_pressure():  # relaxed and jammed there, or creeping there
-            self._roll_back(reading, strain)
-            return self._read()
+            return self._roll_back(reading, strain)
         self._accept(reading, jammed)
         return reading
 
@@ -385,9 +388,14 @@ class JammingProtocol:
         system.refresh(self.lmp)  # the collision time of the frictional law, for the next timestep
         self._record("switch", self._read(), 0)
 
+    def _count_wall_time(self) -> None:
+        """Add the wall time since the last count to the progress (it survives resumes)."""
+        now = time.perf_counter()
+        self.progress.wall_seconds += now - self._clock
+        self._clock = now
+
     def _write_checkpoint(self) -> None:
-        self.progress.wall_seconds += time.perf_counter() - self._clock
-        self._clock = time.perf_counter()
+        self._count_wall_time()
         if self.checkpoint is not None:
             self.checkpoint.write(self.lmp, asdict(self.progress), self.before_stage)
 
@@ -429,10 +437,10 @@ class JammingProtocol:
         if reading.pressure > self._upper_pressure():
             if self.before_stage is None:  # only before any stage was kept: cannot happen above the window
                 raise ProtocolError("the final relaxation rose above the target window with no stage to undo")
-            self._roll_back(reading, self._last_strain())
+            reading = self._roll_back(reading, self._last_strain())
         # compress on (with the smaller cap after a rollback): the state now is not
         # offered to the final relaxation again without a stage in between
-        return self._next_cycle(self._read(), fixed)
+        return self._next_cycle(reading, fixed)
 
     def _last_strain(self) -> float:
         return next(row["strain"] for row in reversed(self.progress.trace) if row["kind"] == "compress")
@@ -454,8 +462,7 @@ class JammingProtocol:
             self._record("final", reading, steps)
             if not self._within_target(reading):
                 return None
-            self.progress.wall_seconds += time.perf_counter() - self._clock
-            self._clock = time.perf_counter()
+            self._count_wall_time()
             static = measure_static_packing(self.lmp, self.params.law(self.progress.mu_now))
             if max(static.max_force_residual, static.max_torque_residual) <= tolerance:
                 return self._result(static)

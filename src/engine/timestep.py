@@ -51,6 +51,12 @@ def impact_overlap(speed: float, radius_i: float, radius_j: float, kn: float, ma
     return (5.0 * reduced_mass * speed**2 / (4.0 * kn * math.sqrt(reduced_radius))) ** 0.4
 
 
+def approach_speed(max_speed: float, affine_speed: float) -> float:
+    """The largest speed at which two grains can approach [length/time]: both at the
+    largest grain speed, head on, plus the cell's affine squeeze."""
+    return 2.0 * max_speed + affine_speed
+
+
 def impact_collision_time(speed: float, radii: tuple[float, ...], law: LawParameters) -> float:
     """Shortest collision time of an impact at ``speed`` between any two of the radii
     [time] (inf at rest)."""
@@ -82,6 +88,6 @@ def adaptive_timestep(collision_time_now: float, max_speed: float, affine_speed:
     ``collision_time_now``: the plugin's Hertz collision time at its last check (0 or
     less: no contact then); ``max_speed``: max_i max(|v_i|, |w_i| R_i) [length/time];
     ``affine_speed``: approach speed the cell's deformation imposes on neighbours."""
-    impact = impact_collision_time(2.0 * max_speed + affine_speed, radii, law)
+    impact = impact_collision_time(approach_speed(max_speed, affine_speed), radii, law)
     shortest = min(collision_time_now if collision_time_now > 0.0 else math.inf, impact)
     return min(max_timestep, safety * shortest / steps_per_collision)
