@@ -51,7 +51,7 @@ from engine.atomic import netcdf_global_attributes
 from engine.packing_io import write_atomically
 
 from .correlations import block_average, correlation_matrices
-from .fits import Exponent, bootstrap_exponent, grid_model_exponent, log_slope
+from .fits import Exponent, bootstrap_exponent, grid_model_exponent, log_slope, percentile_interval
 from .spectrum import COMPONENTS
 from .spectrum_file import complex_values
 from .transforms import transform_tabulated
@@ -87,12 +87,9 @@ def _nu_plus_eta_grid(shell_k, per_shell_11, nu_window, radii, vp_rows, eta_wind
     for _ in range(resamples):
         pick = rng.integers(0, s, s)
         draws.append(both(per_shell_11[pick], vp_rows[pick]))
-    draws = np.array(draws)
-    draws = draws[np.isfinite(draws)]
-    tail = 100 * (1 - confidence) / 2
-    low, high = np.percentile(draws, [tail, 100 - tail]) if draws.size else (np.nan, np.nan)
-    return {"nu_plus_eta_grid": both(per_shell_11, vp_rows), "nu_plus_eta_grid_low": float(low),
-            "nu_plus_eta_grid_high": float(high)}
+    low, high = percentile_interval(draws, confidence) or (np.nan, np.nan)
+    return {"nu_plus_eta_grid": both(per_shell_11, vp_rows), "nu_plus_eta_grid_low": low,
+            "nu_plus_eta_grid_high": high}
 
 
 def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], eta_window: tuple[float, float],

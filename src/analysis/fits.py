@@ -55,6 +55,17 @@ def grid_model_exponent(model: Callable[[float, np.ndarray], np.ndarray], inside
     return float(minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 1e-6}).x)
 
 
+def percentile_interval(draws: np.ndarray, confidence: float) -> tuple[float, float] | None:
+    """The central ``confidence`` interval of the finite bootstrap draws (None if none is)."""
+    draws = np.asarray(draws, dtype=float)
+    draws = draws[np.isfinite(draws)]
+    if draws.size == 0:
+        return None
+    tail = 100 * (1 - confidence) / 2
+    low, high = np.percentile(draws, [tail, 100 - tail])
+    return float(low), float(high)
+
+
 def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callable[[np.ndarray], np.ndarray],
                        window: tuple[float, float], sign: float = -1.0, confidence: float = 0.95,
                        resamples: int = 1000, seed: int = 0,
@@ -73,10 +84,9 @@ def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callabl
     s = per_sample.shape[0]
     draws = np.array([sign * estimator(inside, statistic(per_sample[rng.integers(0, s, s)])[inside])
                       for _ in range(resamples)])
-    draws = draws[np.isfinite(draws)]
-    if draws.size == 0:
+    interval = percentile_interval(draws, confidence)
+    if interval is None:
         raise ValueError("no bootstrap resample gave a positive quantity to fit")
-    tail = 100 * (1 - confidence) / 2
-    low, high = np.percentile(draws, [tail, 100 - tail])
-    return Exponent(value=value, low=float(low), high=float(high), confidence=confidence,
+    low, high = interval
+    return Exponent(value=value, low=low, high=high, confidence=confidence,
                     n_points=int(inside.sum()), window=(float(window[0]), float(window[1])))
