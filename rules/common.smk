@@ -22,6 +22,11 @@ wildcard_constraints:
     figure=r"fig\d_\w+|protocol_trace",
 
 
+def missing_roles(names):
+    """The roles among ``names`` that no condition of the study plays (config `figures:`)."""
+    return sorted({name for name in names if ROLES[name] not in CONDITIONS})
+
+
 def role(name):
     """The condition that plays a role of the paper's figures (config `figures:`)."""
     condition = ROLES[name]
@@ -122,7 +127,7 @@ def figure_inputs():
     }
     available = {}
     for figure, inputs in table.items():
-        missing = sorted({r for r, _ in inputs.values() if ROLES[r] not in CONDITIONS})
+        missing = missing_roles(r for r, _ in inputs.values())
         if missing:
             print(f"skipping {figure}: no condition plays {', '.join(missing)} (config figures:)", file=sys.stderr)
             continue

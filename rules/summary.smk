@@ -38,7 +38,7 @@ rule exponents_table:
 
 
 # the claims need every role of the paper's comparisons (config `figures:`)
-MISSING_ROLES = sorted(name for name, condition in ROLES.items() if condition not in CONDITIONS)
+MISSING_ROLES = missing_roles(ROLES)
 if MISSING_ROLES:
     print(f"skipping claims.md: no condition plays {', '.join(MISSING_ROLES)} (config figures:)", file=sys.stderr)
 else:
