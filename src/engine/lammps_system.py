@@ -282,28 +282,21 @@ def _gather_int(lmp, name: str, n: int) -> np.ndarray:
     return np.ctypeslib.as_array(data, shape=(n,)).copy()
 
 
-def box_lengths(lmp) -> tuple[float, float]:
-    boxlo, boxhi = lmp.extract_box()[:2]
-    return (boxhi[0] - boxlo[0], boxhi[1] - boxlo[1])
-
-
 def read_state(lmp) -> DiskState:
     """The current state, gathered over ranks and ordered by particle index.
 
     Positions are wrapped into [0, L) (LAMMPS keeps owned atoms inside the cell)."""
-    n = int(lmp.get_natoms())
-    boxlo = lmp.extract_box()[0]
-    x = _gather(lmp, "x", 3, n)
-    box = box_lengths(lmp)
-    positions = np.mod(x[:, :2] - np.asarray(boxlo[:2]), box)
+    snapshot = take_snapshot(lmp)
+    (xlo, ylo), (xhi, yhi) = snapshot.box_low, snapshot.box_high
+    box = (xhi - xlo, yhi - ylo)
     return DiskState(
-        positions=positions,
-        radii=_gather(lmp, "radius", 1, n)[:, 0],
+        positions=np.mod(snapshot.positions[:, :2] - np.array([xlo, ylo]), box),
+        radii=_gather(lmp, "radius", 1, int(lmp.get_natoms()))[:, 0],
         box=box,
-        velocities=_gather(lmp, "v", 3, n)[:, :2],
-        omegas=_gather(lmp, "omega", 3, n)[:, 2],
-        partners=_gather(lmp, f"d2_{PARTNER_ARRAY}", MAXCONTACT, n),
-        tangential_displacement=_gather(lmp, f"d2_{TANGENTIAL_ARRAY}", MAXCONTACT, n),
+        velocities=snapshot.velocities[:, :2],
+        omegas=snapshot.omegas[:, 2],
+        partners=snapshot.partners,
+        tangential_displacement=snapshot.tangential_displacement,
     )
 
 
