@@ -48,11 +48,11 @@ localrules:
 rule all:
     """Every table and figure of the study (the default target)."""
     input:
-        "results/summary/packings.csv",
-        "results/summary/exponents.csv",
-        [] if MISSING_ROLES else "results/summary/claims.md",
-        "results/summary/provenance.md",
-        expand("results/figures/{figure}.{ext}", figure=FIGURE_INPUTS, ext=("pdf", "png")),
+        f"{RESULTS}/summary/packings.csv",
+        f"{RESULTS}/summary/exponents.csv",
+        [] if MISSING_ROLES else f"{RESULTS}/summary/claims.md",
+        f"{RESULTS}/summary/provenance.md",
+        expand(f"{RESULTS}/figures/{{figure}}.{{ext}}", figure=FIGURE_INPUTS, ext=("pdf", "png")),
 
 
 # ./study.sh benchmarks (after `all`: it times the whole study); read only when a

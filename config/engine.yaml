@@ -107,3 +107,11 @@ switch_pressure: 1.0        # [force/length] friction_switch: mu is restored at 
                             # of jamming" (Sec. IV.C).  A tenth of the target: with P^(2/3) ~
                             # phi - phi_J, friction acts over >= 78 % of the compression from
                             # jamming to the target
+
+# --- structure along the compression (issue 11: where do the correlations form?) ---
+structure_packing_fractions: [0.45, 0.60, 0.70]  # the disk centres are saved at the first kept
+                            # relaxed state at or above each of these packing fractions (the
+                            # packing file's `structure` dimension): the dilute phase in which
+                            # the paper (Sec. IV.D) says the anomaly forms, well below
+                            # phi_J ~ 0.78-0.84.  A fraction at or below the start is the start;
+                            # [] saves none

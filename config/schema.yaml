@@ -34,6 +34,11 @@ properties:
     type: integer
     minimum: 1
     default: 1
+  results:
+    description: "folder of every output of the study (packings, spectra, ensembles, tables, figures, logs), relative to the workflow folder: results for a run of one's own, results/reference for the committed reference study"
+    type: string
+    pattern: "^results(/[A-Za-z0-9_.-]+)*$"
+    default: results
   benchmarks_config:
     description: settings of the benchmark target (`benchmarks`), relative to the workflow folder
     type: string
@@ -88,6 +93,16 @@ properties:
         type: number
         exclusiveMinimum: 0
         default: 2.0
+      structure_k_max:
+        description: "S(k) along the compression (analysis.structure) on the shells k = 2 pi n / L up to this k [1/length]; 8 passes the first peak at 2 pi / mean diameter = 7.5"
+        type: number
+        exclusiveMinimum: 0
+        default: 8.0
+      near_contact_gap:
+        description: "near contacts of the structure along the compression: gap |r_ij| - R_i - R_j below this fraction of R_i + R_j (a relaxed dilute state has no overlaps; 0.1: within a tenth of a contact distance)"
+        type: number
+        minimum: 0
+        default: 0.1
       confidence:
         type: number
         exclusiveMinimum: 0

@@ -4,16 +4,16 @@
 rule spectrum:
     """The Hardy stress spectrum of one packing, Eq. (hardy), and its balance residuals."""
     input:
-        "results/packings/{condition}/N{n}/seed{seed}.nc",
+        packing_path("{condition}", "{n}", "{seed}"),
     output:
-        "results/spectra/{condition}/N{n}/seed{seed}.nc",
+        spectrum_path("{condition}", "{n}", "{seed}"),
     params:
         n_max=ANALYSIS["n_max"],
         tolerance=ANALYSIS["tolerance"],
     log:
-        "results/logs/spectrum/{condition}/N{n}/seed{seed}.log",
+        f"{RESULTS}/logs/spectrum/{{condition}}/N{{n}}/seed{{seed}}.log",
     benchmark:
-        "results/benchmarks/rules/spectrum/{condition}/N{n}/seed{seed}.tsv"
+        f"{RESULTS}/benchmarks/rules/spectrum/{{condition}}/N{{n}}/seed{{seed}}.tsv"
     conda:
         STUDY_ENV
     shell:
@@ -26,7 +26,7 @@ rule ensemble:
     input:
         lambda w: [spectrum_path(w.condition, w.n, seed) for seed in SEEDS],
     output:
-        "results/ensembles/{condition}/N{n}.nc",
+        ensemble_path("{condition}", "{n}"),
     params:
         nu_shells=" ".join(map(str, ANALYSIS["nu_shells"])),
         eta_window=" ".join(map(str, ANALYSIS["eta_window_fraction"])),
@@ -34,12 +34,32 @@ rule ensemble:
         confidence=ANALYSIS["confidence"],
         resamples=ANALYSIS["resamples"],
     log:
-        "results/logs/ensemble/{condition}/N{n}.log",
+        f"{RESULTS}/logs/ensemble/{{condition}}/N{{n}}.log",
     benchmark:
-        "results/benchmarks/rules/ensemble/{condition}/N{n}.tsv"
+        f"{RESULTS}/benchmarks/rules/ensemble/{{condition}}/N{{n}}.tsv"
     conda:
         STUDY_ENV
     shell:
         "python -m analysis.ensemble {input} --out {output} --nu-shells {params.nu_shells} "
         "--eta-window-fraction {params.eta_window} --n-radii {params.radii} --confidence {params.confidence} "
         "--resamples {params.resamples} > {log} 2>&1"
+
+
+rule structure:
+    """S(k) and the contact-number spectrum along the compression (analysis.structure):
+    the states saved in the packing files' `structure` dimension, then the jammed packing."""
+    input:
+        lambda w: [packing_path(w.condition, w.n, seed) for seed in SEEDS],
+    output:
+        structure_path("{condition}", "{n}"),
+    params:
+        n_shell=lambda w: structure_shells(w.n),
+        gap=ANALYSIS["near_contact_gap"],
+    log:
+        f"{RESULTS}/logs/structure/{{condition}}/N{{n}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/rules/structure/{{condition}}/N{{n}}.tsv"
+    conda:
+        STUDY_ENV
+    shell:
+        "python -m analysis.structure {input} --out {output} --n-shell {params.n_shell} --gap {params.gap} > {log} 2>&1"

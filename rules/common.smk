@@ -1,6 +1,7 @@
 # Shared helpers: conditions, wildcard constraints, paths.
 
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -11,6 +12,7 @@ CONDITIONS = {c["name"]: c for c in config["conditions"]}
 SIZES = [int(n) for n in config["sizes"]]
 SEEDS = list(range(1, int(config["samples"]) + 1))
 ANALYSIS = config["analysis"]  # validated: the schema filled every default
+RESULTS = config["results"]  # the folder of every output (config `results`)
 ROLES = config["figures"]
 LARGEST = max(SIZES)
 
@@ -19,7 +21,7 @@ wildcard_constraints:
     condition="|".join(CONDITIONS) or "NONE",
     n=r"\d+",
     seed=r"\d+",
-    figure=r"fig\d_\w+|protocol_trace",
+    figure=r"fig\d_\w+|protocol_trace|structure_compression",
 
 
 def missing_roles(names):
@@ -36,15 +38,29 @@ def role(name):
 
 
 def packing_path(condition, n, seed):
-    return f"results/packings/{condition}/N{n}/seed{seed}.nc"
+    return f"{RESULTS}/packings/{condition}/N{n}/seed{seed}.nc"
 
 
 def spectrum_path(condition, n, seed):
-    return f"results/spectra/{condition}/N{n}/seed{seed}.nc"
+    return f"{RESULTS}/spectra/{condition}/N{n}/seed{seed}.nc"
 
 
 def ensemble_path(condition, n):
-    return f"results/ensembles/{condition}/N{n}.nc"
+    return f"{RESULTS}/ensembles/{condition}/N{n}.nc"
+
+
+def structure_path(condition, n):
+    return f"{RESULTS}/structure/{condition}/N{n}.nc"
+
+
+def structure_shells(n):
+    """Shells of S(k) along the compression: k = 2 pi n / L up to analysis.structure_k_max,
+    L the cell side of N disks at the target (at least the nu window's last shell)."""
+    from analysis.windows import estimated_box_length
+
+    engine = next(iter(ENGINE.values()))
+    length = estimated_box_length(int(n), engine["radius_small"], engine["radius_large"])
+    return max(int(ANALYSIS["structure_k_max"] * length / (2 * math.pi)), ANALYSIS["nu_shells"][1])
 
 
 def workflow_engine(settings):
@@ -133,11 +149,13 @@ def figure_inputs():
             continue
         available[figure] = {name: path(ROLES[r]) for name, (r, path) in inputs.items()}
     available["protocol_trace"] = {name: packing_path(name, largest, 1) for name in CONDITIONS}
+    available["structure_compression"] = {name: structure_path(name, largest) for name in CONDITIONS}
     return available
 
 
 FIGURE_INPUTS = figure_inputs()
-FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]}}
+FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]},
+                 "structure_compression": {"low_shells": list(ANALYSIS["nu_shells"])}}
 
 
 def figure_code(figure):

@@ -4,18 +4,18 @@
 
 
 rule figure:
-    """One of the paper's figures, results/figures/{figure}.pdf and .png."""
+    """One of the paper's figures, {results}/figures/{figure}.pdf and .png."""
     input:
         unpack(lambda w: {"code": figure_code(w.figure), **FIGURE_INPUTS[w.figure]}),
     output:
-        pdf="results/figures/{figure}.pdf",
-        png=report("results/figures/{figure}.png", category="Figures", caption="../docs/report/figure.rst"),
+        pdf=f"{RESULTS}/figures/{{figure}}.pdf",
+        png=report(f"{RESULTS}/figures/{{figure}}.png", category="Figures", caption="../docs/report/figure.rst"),
     params:
         settings=lambda w: FIGURE_PARAMS.get(w.figure, {}),
     log:
-        "results/logs/figures/{figure}.log",
+        f"{RESULTS}/logs/figures/{{figure}}.log",
     benchmark:
-        "results/benchmarks/rules/figures/{figure}.tsv"
+        f"{RESULTS}/benchmarks/rules/figures/{{figure}}.tsv"
     conda:
         STUDY_ENV
     script:

@@ -6,11 +6,11 @@
 rule packing:
     """One jammed packing (the paper's protocol, src/engine): condition x N x seed."""
     output:
-        "results/packings/{condition}/N{n}/seed{seed}.nc",
+        packing_path("{condition}", "{n}", "{seed}"),
     params:
         engine=engine_settings,
         plugin=PLUGIN_DIGEST,  # the contact law's C++ sources: editing them reruns the packings
-        checkpoint="results/checkpoints/{condition}/N{n}/seed{seed}",
+        checkpoint=f"{RESULTS}/checkpoints/{{condition}}/N{{n}}/seed{{seed}}",
     threads: config["mpi_ranks"]
     resources:
         tasks=config["mpi_ranks"],
@@ -18,9 +18,9 @@ rule packing:
         runtime=24 * 60,
         mem_mb=2000,
     log:
-        "results/logs/packing/{condition}/N{n}/seed{seed}.log",
+        f"{RESULTS}/logs/packing/{{condition}}/N{{n}}/seed{{seed}}.log",
     benchmark:
-        "results/benchmarks/rules/packing/{condition}/N{n}/seed{seed}.tsv"
+        f"{RESULTS}/benchmarks/rules/packing/{{condition}}/N{{n}}/seed{{seed}}.tsv"
     conda:
         STUDY_ENV
     shell:

@@ -6,13 +6,13 @@ rule packings_table:
     input:
         [packing_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
     output:
-        "results/summary/packings.csv",
+        f"{RESULTS}/summary/packings.csv",
     params:
         spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
     log:
-        "results/logs/tables/packings_table.log",
+        f"{RESULTS}/logs/tables/packings_table.log",
     benchmark:
-        "results/benchmarks/rules/tables/packings_table.tsv"
+        f"{RESULTS}/benchmarks/rules/tables/packings_table.tsv"
     conda:
         STUDY_ENV
     script:
@@ -24,13 +24,13 @@ rule exponents_table:
     input:
         [ensemble_path(c, n) for c in CONDITIONS for n in SIZES],
     output:
-        "results/summary/exponents.csv",
+        f"{RESULTS}/summary/exponents.csv",
     params:
         conditions=[c for c in CONDITIONS for n in SIZES],
     log:
-        "results/logs/tables/exponents_table.log",
+        f"{RESULTS}/logs/tables/exponents_table.log",
     benchmark:
-        "results/benchmarks/rules/tables/exponents_table.tsv"
+        f"{RESULTS}/benchmarks/rules/tables/exponents_table.tsv"
     conda:
         STUDY_ENV
     script:
@@ -50,15 +50,19 @@ else:
             frictional_B=ensemble_path(role("frictional_B"), LARGEST),
             frictionless=ensemble_path(role("frictionless"), LARGEST),
             switch=ensemble_path(role("switch"), LARGEST),
+            structure_frictional=structure_path(role("frictional"), LARGEST),
+            structure_frictionless=structure_path(role("frictionless"), LARGEST),
         output:
-            report("results/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
+            report(f"{RESULTS}/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
         params:
             confidence=ANALYSIS["confidence"],
+            resamples=ANALYSIS["resamples"],
+            low_shells=ANALYSIS["nu_shells"],
             roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
         log:
-            "results/logs/tables/claims.log",
+            f"{RESULTS}/logs/tables/claims.log",
         benchmark:
-            "results/benchmarks/rules/tables/claims.tsv"
+            f"{RESULTS}/benchmarks/rules/tables/claims.tsv"
         conda:
             STUDY_ENV
         script:
@@ -68,13 +72,13 @@ else:
 rule provenance:
     """Software versions, workflow commit and the configuration of this run."""
     output:
-        report("results/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
+        report(f"{RESULTS}/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
     params:
         config=config,
     log:
-        "results/logs/tables/provenance.log",
+        f"{RESULTS}/logs/tables/provenance.log",
     benchmark:
-        "results/benchmarks/rules/tables/provenance.tsv"
+        f"{RESULTS}/benchmarks/rules/tables/provenance.tsv"
     conda:
         STUDY_ENV
     script:

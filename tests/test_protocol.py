@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from engine.contact_law import find_overlapping_pairs
-from engine.packing_io import read_packing, read_trace
+from engine.packing_io import read_packing, read_structure, read_trace
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
 
@@ -183,6 +183,28 @@ def test_friction_switch_restores_mu_below_the_target_then_compresses(made):
     assert rows[at].pressure > params.jamming_pressure  # jammed, frictionless
     assert any(row.kind == "compress" for row in rows[at:])  # compressed on with friction
     assert ds.attrs["switch_packing_fraction"] == pytest.approx(rows[at].packing_fraction)
+
+
+def test_the_dilute_structure_is_saved_along_the_compression(made):
+    """One saved state per requested packing fraction: the first kept state at or above it
+    (the start or a kept relaxation of the trace), unjammed (P = 0: the dilute phase),
+    its phi the disks' area over its own cell, its mu the one in force then."""
+    params, ds = made
+    saved = read_structure(ds)
+    assert [s.target_packing_fraction for s in saved] == list(params.structure_packing_fractions)
+    area = np.pi * np.sum(ds["radius"].values ** 2)
+    kept = [row for row in accepted_stages(ds) if row.kind == "relax"]
+    for snapshot in saved:
+        assert snapshot.packing_fraction >= snapshot.target_packing_fraction
+        assert snapshot.packing_fraction == pytest.approx(area / (snapshot.box[0] * snapshot.box[1]), rel=1e-12)
+        assert snapshot.pressure <= params.jamming_pressure
+        assert snapshot.positions.shape == (N, 2)
+        assert np.all((snapshot.positions >= 0) & (snapshot.positions < np.array(snapshot.box)))
+        first = next((row for row in kept if row.packing_fraction >= snapshot.target_packing_fraction), None)
+        if snapshot.log_strain > 0:  # a kept relaxation, not the start
+            assert first.packing_fraction == pytest.approx(snapshot.packing_fraction, rel=1e-12)
+            assert first.mu == snapshot.mu == (0.0 if params.protocol == "friction_switch" else params.mu)
+    assert ds["structure_position"].dims == ("structure", "particle", "xy")
 
 
 def test_a_rollback_restores_the_state_before_the_stage_bitwise():

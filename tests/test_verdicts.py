@@ -11,9 +11,11 @@ from analysis.verdicts import (
     UNDECIDED,
     anomalous_pressure,
     difference,
+    dilute_density_excess,
     exponent_near,
     identity_violations,
     off_diagonal_blocks_vanish,
+    paired_mean_difference,
     positive_exponent,
 )
 
@@ -69,3 +71,24 @@ def test_identities_without_torques_are_measured_against_c11():
     c[2, 2], c[3, 3] = 1e-30, 3e-30  # mu = 0: torque entries at round-off
     checks = identity_violations(c)
     assert checks["C11 vs C22"] == 0 and checks["C33 vs C44"] < 1e-12
+
+
+def test_paired_difference_removes_the_shared_seed_effect():
+    """Pairs sharing a large per-seed offset: the paired interval is as narrow as the
+    per-pair noise, and centred on the true difference."""
+    rng = np.random.default_rng(2)
+    seeds = range(1, 41)
+    offset = {s: rng.normal(0, 5.0) for s in seeds}
+    first = {s: offset[s] + 0.3 + rng.normal(0, 0.05) for s in seeds}
+    second = {s: offset[s] + rng.normal(0, 0.05) for s in seeds}
+    value, low, high, pairs = paired_mean_difference(first, second, 0.95, 2000)
+    assert pairs == 40 and low < 0.3 < high and high - low < 0.06
+    with pytest.raises(ValueError, match="shared seeds"):
+        paired_mean_difference({1: 0.0}, {2: 0.0}, 0.95, 100)
+
+
+@pytest.mark.parametrize("interval, pairs, verdict", [
+    ((0.3, 0.1, 0.5), 8, SUPPORTED), ((0.0, -0.1, 0.1), 8, CONTRADICTED),
+    ((0.1, -0.1, 0.4), 8, UNDECIDED), ((0.3, 0.1, 0.5), 3, UNDECIDED)])
+def test_dilute_density_excess(interval, pairs, verdict):
+    assert dilute_density_excess((*interval, pairs), 0.7, (1, 4)).verdict == verdict

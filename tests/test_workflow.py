@@ -22,7 +22,7 @@ OUTPUTS = [
     *[f"results/figures/{name}.{ext}" for name in (
         "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
         "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol",
-        "protocol_trace")
+        "protocol_trace", "structure_compression")
       for ext in ("pdf", "png")],
 ]
 
@@ -267,7 +267,7 @@ def test_tiny_benchmark_target_end_to_end(project):
     assert float(stock["ratio_to_stock"]) == 1.0 and float(plugin_a["atom_steps_per_second"]) > 0
     rules = {row["rule"]: row for row in tables["study_rules"]}
     assert int(rules["packing"]["jobs"]) == 12 and float(rules["packing"]["wall_total_s"]) > 0
-    assert int(rules["figures"]["jobs"]) == 10 and int(rules["tables"]["jobs"]) == 4
+    assert int(rules["figures"]["jobs"]) == 11 and int(rules["tables"]["jobs"]) == 4
     summary = (bench / "summary.md").read_text()
     assert "## Timestep" in summary and "gran/hertz/history" in summary
 

@@ -6,10 +6,21 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
+import numpy as np
 import xarray as xr
 
 from .outputs import write_csv, write_text
-from .verdicts import CONTRADICTED, SUPPORTED, UNDECIDED, identity_violations, paper_verdicts
+from .structure import last_dilute_state, low_k_log_by_seed
+from .verdicts import (
+    CONTRADICTED,
+    SUPPORTED,
+    UNDECIDED,
+    Verdict,
+    dilute_density_excess,
+    identity_violations,
+    paired_mean_difference,
+    paper_verdicts,
+)
 
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
                    "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
@@ -53,7 +64,23 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     write_csv(rows, EXPONENT_COLUMNS, out)
 
 
-def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float) -> None:
+def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, int], confidence: float,
+                      resamples: int) -> Verdict | None:
+    """The beyond-the-paper claim (analysis.structure): seed-paired low-k S(k) of mu = 1
+    over mu = 0 at the last saved state before jamming; None if no state was saved."""
+    a, b = xr.load_dataset(frictional, engine="netcdf4"), xr.load_dataset(frictionless, engine="netcdf4")
+    state = last_dilute_state(a)
+    if state is None or list(a["state"].values) != list(b["state"].values):
+        return None
+    log_ratio = paired_mean_difference(low_k_log_by_seed(a, state, *shells), low_k_log_by_seed(b, state, *shells),
+                                       confidence, resamples)
+    phi = float(np.mean([a["packing_fraction"].values[:, state].mean(), b["packing_fraction"].values[:, state].mean()]))
+    return dilute_density_excess(log_ratio, phi, shells)
+
+
+def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
+                    structures: dict[str, Path] | None = None, low_shells: tuple[int, int] = (1, 4),
+                    resamples: int = 1000) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
@@ -91,6 +118,14 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         "|---|---|---|---|---|",
     ]
     lines += [f"| {v.claim} | {v.statistic} | {v.test} | **{v.verdict}** | {v.reason} |" for v in verdicts]
+    beyond = structure_verdict(structures["frictional"], structures["frictionless"], low_shells, confidence,
+                               resamples) if structures else None
+    if beyond is not None:
+        lines += ["", "## Beyond the paper: where do the correlations form? (analysis.structure)", "",
+                  "The friction switch's dilute phase is the frictionless one (μ = 0 until jamming, same seeds), "
+                  "so μ = 1 against μ = 0 is also standard against switch.", "",
+                  "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|",
+                  f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
     lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",
               "Largest relative difference over shells of the shell-averaged radial entries.", "",
               "| condition | N | C̊₁₁ vs C̊₂₂ | C̊₁₁ vs C̊₁₂ | C̊₃₃ vs C̊₄₄ |", "|---|---|---|---|---|"]

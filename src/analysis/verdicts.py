@@ -106,6 +106,47 @@ def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) 
                    f"{int(np.sum(z >= threshold))} entries exceed the threshold")
 
 
+# the smallest excess of long-wavelength density fluctuations worth the name (beyond the paper)
+SMALLEST_EXCESS = 0.2
+FEW_PAIRS = 5  # fewer seed pairs leave a percentile bootstrap unreliable (as analysis.ensemble warns)
+
+
+def paired_mean_difference(first: dict[int, float], second: dict[int, float], confidence: float,
+                           resamples: int, seed: int = 0) -> tuple[float, float, float, int]:
+    """Mean over the seeds both ensembles share of first[s] - second[s], with its
+    percentile bootstrap interval over those seeds (resampled jointly: the pairs share
+    their start state), and the number of pairs."""
+    common = sorted(set(first) & set(second))
+    if len(common) < 2:
+        raise ValueError(f"a paired contrast needs >= 2 shared seeds, got {len(common)}")
+    d = np.array([first[s] - second[s] for s in common])
+    rng = np.random.default_rng(seed)
+    draws = d[rng.integers(0, len(d), size=(resamples, len(d)))].mean(axis=1)
+    low, high = np.quantile(draws, [(1 - confidence) / 2, (1 + confidence) / 2])
+    return float(d.mean()), float(low), float(high), len(common)
+
+
+def dilute_density_excess(log_ratio: tuple[float, float, float, int], packing_fraction: float,
+                          shells: tuple[int, int]) -> Verdict:
+    """Beyond the paper (Sec. IV.D, issue 11): before jamming, friction builds excess
+    long-wavelength density fluctuations, ln S_low(mu = 1) - ln S_low(mu = 0) > 0, seed-paired."""
+    value, low, high, pairs = log_ratio
+    claim = (f"excess long-wavelength density fluctuations form before jamming with friction: S(k) at shells "
+             f"{shells[0]}–{shells[1]}, μ = 1 A over μ = 0, at φ ≈ {packing_fraction:.2f} (Sec. IV.D)")
+    statistic = (f"S ratio = {np.exp(value):.2f} [{np.exp(low):.2f}, {np.exp(high):.2f}] "
+                 f"({pairs} seed pairs, same start states)")
+    test = (f"ratio interval above 1: supported; below {1 + SMALLEST_EXCESS:g}: contradicted "
+            f"(at least {FEW_PAIRS} pairs)")
+    if pairs < FEW_PAIRS:
+        return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
+    if low > 0:
+        return Verdict(claim, statistic, test, SUPPORTED, "the interval excludes no excess")
+    if high < np.log1p(SMALLEST_EXCESS):
+        return Verdict(claim, statistic, test, CONTRADICTED,
+                       f"the interval excludes an excess of {100 * SMALLEST_EXCESS:.0f} % or more")
+    return Verdict(claim, statistic, test, UNDECIDED, "the interval holds both no excess and a large one")
+
+
 def identity_violations(c: np.ndarray) -> dict[str, float]:
     """Numerical checks of Eq. (mech), which hold in every balanced sample (not claims):
     the largest relative differences among C̊₁₁, C̊₁₂, C̊₂₂ and between C̊₃₃, C̊₄₄, over shells.

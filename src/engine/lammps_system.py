@@ -282,15 +282,27 @@ def _gather_int(lmp, name: str, n: int) -> np.ndarray:
     return np.ctypeslib.as_array(data, shape=(n,)).copy()
 
 
+def _wrapped(positions: np.ndarray, box_low, box_high) -> tuple[np.ndarray, tuple[float, float]]:
+    """In-plane positions wrapped into [0, L_x) x [0, L_y), and (L_x, L_y)."""
+    box = (box_high[0] - box_low[0], box_high[1] - box_low[1])
+    return np.mod(positions[:, :2] - np.array(box_low[:2]), box), box
+
+
+def read_positions(lmp) -> tuple[np.ndarray, tuple[float, float]]:
+    """The disk centres (N, 2), wrapped into the cell and ordered by particle index, and
+    the cell's sides (L_x, L_y): the cheap part of :func:`read_state`."""
+    boxlo, boxhi = lmp.extract_box()[:2]
+    return _wrapped(_gather(lmp, "x", 3, int(lmp.get_natoms())), boxlo, boxhi)
+
+
 def read_state(lmp) -> DiskState:
     """The current state, gathered over ranks and ordered by particle index.
 
     Positions are wrapped into [0, L) (LAMMPS keeps owned atoms inside the cell)."""
     snapshot = take_snapshot(lmp)
-    (xlo, ylo), (xhi, yhi) = snapshot.box_low, snapshot.box_high
-    box = (xhi - xlo, yhi - ylo)
+    positions, box = _wrapped(snapshot.positions, snapshot.box_low, snapshot.box_high)
     return DiskState(
-        positions=np.mod(snapshot.positions[:, :2] - np.array([xlo, ylo]), box),
+        positions=positions,
         radii=_gather(lmp, "radius", 1, int(lmp.get_natoms()))[:, 0],
         box=box,
         velocities=snapshot.velocities[:, :2],

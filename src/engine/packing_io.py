@@ -17,7 +17,7 @@ import xarray as xr
 from . import __version__
 from .atomic import compressed_encoding, netcdf_global_attributes, temporary_beside
 from .params import EngineParameters
-from .state import PackingResult, StageRecord
+from .state import PackingResult, StageRecord, StructureSnapshot
 
 LENGTH, FORCE, TIME = "length", "force", "time"  # the study's units (config/engine.yaml)
 
@@ -46,6 +46,7 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
                                         "elastic tangential displacement Delta^(t), Eq. (rotation)"),
     }
     data.update(trace_variables(result.trace))
+    data.update(structure_variables(result.structure))
     attrs: dict[str, Any] = {
         **netcdf_global_attributes("Jammed frictional disk packing (Lemaitre et al., PRB 103, 054110)",
                                    f"engine {__version__} (python -m engine.simulate), LAMMPS {result.lammps_version} "
@@ -81,9 +82,18 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "lammps_input": result.input_deck,
         "sign_conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
     }
-    attrs.update({f"engine_{k}": (v if not isinstance(v, bool) else int(v)) for k, v in params.as_dict().items()})
+    attrs.update({f"engine_{k}": _attribute(v) for k, v in params.as_dict().items()})
     xy_coord = ("xy", ["x", "y"], {"long_name": "Cartesian component"})
     return xr.Dataset(data, coords={"xy": xy_coord}, attrs=attrs)
+
+
+def _attribute(value: Any) -> Any:
+    """A netCDF attribute value: booleans as 0/1, lists as float arrays ("none" if empty)."""
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, (list, tuple)):
+        return np.asarray(value, dtype=float) if len(value) else "none"
+    return value
 
 
 # the protocol trace: one row per stage (engine.state.StageRecord), along `stage`
@@ -114,6 +124,42 @@ def trace_variables(trace: list[StageRecord]) -> dict[str, xr.Variable]:
         attrs = {"long_name": meaning} | ({"units": units} if units else {})
         out[f"trace_{column}"] = xr.Variable(("stage",), array, attrs=attrs)
     return out
+
+
+# the disk centres along the compression (engine.state.StructureSnapshot), along `structure`
+STRUCTURE_UNITS = {
+    "target_packing_fraction": ("1", "requested packing fraction (engine.structure_packing_fractions)"),
+    "packing_fraction": ("1", "packing fraction of the saved state: the first kept relaxed state at or above the "
+                              "requested one"),
+    "pressure": (FORCE + "/" + LENGTH, "virial pressure of the saved state"),
+    "mu": ("1", "friction coefficient in force when the state was reached"),
+    "log_strain": ("1", "-ln(L / L_0) of the cell side at the saved state"),
+}
+
+
+def structure_variables(structure: list[StructureSnapshot]) -> dict[str, xr.Variable]:
+    """The saved states along the compression as ``structure_<field>`` variables along the
+    ``structure`` dimension; none where no state was saved."""
+    if not structure:
+        return {}
+    out = {f"structure_{name}": _var(("structure",), [getattr(s, name) for s in structure], units, meaning)
+           for name, (units, meaning) in STRUCTURE_UNITS.items()}
+    out["structure_box_length"] = _var(("structure", "xy"), [s.box for s in structure], LENGTH,
+                                       "cell sides (L_x, L_y) of the saved state")
+    out["structure_position"] = _var(("structure", "particle", "xy"), [s.positions for s in structure], LENGTH,
+                                     "disk centre in the saved state, wrapped into its cell")
+    return out
+
+
+def read_structure(dataset: xr.Dataset) -> list[StructureSnapshot]:
+    """The states saved along the compression of a packing file (empty if none)."""
+    if "structure_position" not in dataset:
+        return []
+    columns = {name: dataset[f"structure_{name}"].values for name in STRUCTURE_UNITS}
+    boxes, positions = dataset["structure_box_length"].values, dataset["structure_position"].values
+    return [StructureSnapshot(**{name: float(values[s]) for name, values in columns.items()},
+                              box=(float(boxes[s, 0]), float(boxes[s, 1])), positions=positions[s])
+            for s in range(len(boxes))]
 
 
 def read_trace(dataset: xr.Dataset) -> list[StageRecord]:

@@ -68,6 +68,7 @@ class EngineParameters:
     max_cycles: int
     protocol: str
     switch_pressure: float
+    structure_packing_fractions: tuple[float, ...]
 
     def law(self, mu: float | None = None) -> LawParameters:
         """Contact-law constants, optionally with another friction coefficient."""
@@ -121,7 +122,23 @@ def load_defaults(path: Path = DEFAULTS_FILE) -> dict[str, Any]:
         return yaml.safe_load(handle)
 
 
+def _check_fractions(name: str, value: Any) -> tuple[float, ...]:
+    """A list of packing fractions in (0, 1), strictly increasing (may be empty)."""
+    if not isinstance(value, (list, tuple)):
+        raise ConfigError(f"engine.{name} = {value!r}: expected a list of packing fractions")
+    numbers = []
+    for item in value:
+        if isinstance(item, bool) or not isinstance(item, (int, float)) or not 0 < item < 1:
+            raise ConfigError(f"engine.{name} = {value!r}: every entry must be a number in (0, 1)")
+        numbers.append(float(item))
+    if any(b <= a for a, b in zip(numbers, numbers[1:], strict=False)):
+        raise ConfigError(f"engine.{name} = {value!r}: must be strictly increasing")
+    return tuple(numbers)
+
+
 def _check(name: str, value: Any, field: dataclasses.Field) -> Any:
+    if name == "structure_packing_fractions":
+        return _check_fractions(name, value)
     if name in _CHOICES:
         if value not in _CHOICES[name]:
             raise ConfigError(f"engine.{name} = {value!r}: expected one of {', '.join(_CHOICES[name])}")

@@ -25,6 +25,9 @@ Relaxations follow the paper's fixed duration or end once their purpose is met
 (jammed).  With ``adaptive_timestep`` each stretch of ``check_interval`` steps runs at
 the largest safe timestep (``engine.timestep``); rates stay per unit time.
 
+The disk centres are saved at the first kept state at or above each of
+``structure_packing_fractions`` (the dilute phase, for its structure factor).
+
 Every stage is a row of the protocol trace written to the packing file.  After every
 accepted cycle a checkpoint is written; a run started again with the same parameters
 resumes from it.
@@ -46,7 +49,7 @@ from .checkpoint import Checkpoint
 from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
-from .state import DiskState, PackingResult, Snapshot, StageRecord
+from .state import DiskState, PackingResult, Snapshot, StageRecord, StructureSnapshot
 from .timestep import adaptive_timestep, approach_speed, max_squeeze_time
 
 FRICTIONLESS_JAMMING = 0.84  # phi_J of bidisperse disks (O'Hern et al. 2003): an upper bound for the progress line
@@ -89,6 +92,8 @@ class Progress:
     max_relaxed_pressure: float = 0.0
     wall_seconds: float = 0.0
     trace: list = field(default_factory=list)  # StageRecord rows as dicts
+    # StructureSnapshot fields as dicts (positions flattened), one per fraction reached
+    structure: list = field(default_factory=list)
 
 
 def log(message: str, rank: int) -> None:
@@ -373,7 +378,22 @@ class JammingProtocol:
                 self._switch_friction_on(reading)
         else:
             progress.jammed_points = []
+        self._save_structure(reading)
         self._write_checkpoint()
+
+    def _save_structure(self, reading: Reading) -> None:
+        """Save the disk centres for each requested packing fraction
+        (``structure_packing_fractions``) that this kept state is the first to reach."""
+        pending = self.params.structure_packing_fractions[len(self.progress.structure):]
+        reached = [target for target in pending if reading.packing_fraction >= target]
+        if not reached:
+            return
+        positions, box = system.read_positions(self.lmp)
+        for target in reached:
+            self.progress.structure.append({
+                "target_packing_fraction": target, "packing_fraction": reading.packing_fraction,
+                "pressure": reading.pressure, "mu": self.progress.mu_now, "log_strain": self.progress.log_strain,
+                "box": list(box), "positions": positions.ravel().tolist()})
 
     def _switch_friction_on(self, reading: Reading) -> None:
         """Friction restored at the first jammed frictionless state below the target: the
@@ -408,6 +428,7 @@ class JammingProtocol:
             self._resume(progress)
         system.refresh(self.lmp)
         reading = self._read()
+        self._save_structure(reading)  # fractions at or below the start
         fixed = self.params.relaxation == "fixed"
         while True:
             # within the target window the final relaxation decides (a relaxed state there
@@ -485,4 +506,7 @@ class JammingProtocol:
             switch_packing_fraction=(float(progress.switch_packing_fraction)
                                      if progress.switch_packing_fraction is not None else float("nan")),
             input_deck=system.input_deck(self.lmp),
+            structure=[StructureSnapshot(**(row | {"box": tuple(row["box"]),
+                                                   "positions": np.asarray(row["positions"]).reshape(-1, 2)}))
+                       for row in progress.structure],
         )

@@ -102,6 +102,20 @@ class StageRecord:
         return [f.name for f in fields(cls)]
 
 
+@dataclass(frozen=True)
+class StructureSnapshot:
+    """The disk centres at one packing fraction along the compression (a kept relaxed
+    state), for the structure factor of the dilute phase (paper Sec. IV.D)."""
+
+    target_packing_fraction: float  # the requested fraction (engine.structure_packing_fractions)
+    packing_fraction: float  # of the state saved: the first kept one at or above the target
+    pressure: float  # virial pressure [force/length]
+    mu: float  # friction coefficient in force when it was reached
+    log_strain: float  # -ln(L / L_0) of the cell side
+    box: tuple[float, float]  # (L_x, L_y) [length]
+    positions: np.ndarray  # (N, 2) [length], wrapped into the cell, by particle index
+
+
 @dataclass
 class PackingResult:
     """A final packing in mechanical equilibrium and everything the packing file stores."""
@@ -123,3 +137,4 @@ class PackingResult:
     max_relaxed_pressure: float  # largest P of a relaxed state kept on the way (compression only)
     switch_packing_fraction: float = float("nan")  # friction_switch: phi where mu was restored
     input_deck: str = ""  # the LAMMPS commands that defined the system (lammps_system.input_deck)
+    structure: list[StructureSnapshot] = field(default_factory=list)  # along the compression

@@ -1,5 +1,6 @@
-"""The paper's figures 1-9 and the protocol trace, one module each (``figN_*.py``), drawn
-from packing, spectrum and ensemble files.  Every module has the same entry point
+"""The paper's figures 1-9, the protocol trace and the structure along the compression,
+one module each (``figN_*.py``, ...), drawn from packing, spectrum, ensemble and
+structure files.  Every module has the same entry point
 
     draw(inputs: dict[str, Path], params: dict, stem: Path) -> None
 
@@ -14,7 +15,7 @@ from pathlib import Path
 FIGURES = (
     "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
     "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol",
-    "protocol_trace",
+    "protocol_trace", "structure_compression",
 )
 
 

@@ -1,0 +1,57 @@
+"""Beyond the paper: the density structure factor along the compression (analysis.structure)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..structure import last_dilute_state, low_k_mean
+from .common import log_axes, open_dataset, plt, save_figure
+
+
+def _mean_and_error(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Mean over seeds (axis 0) and its standard error."""
+    n = values.shape[0]
+    return values.mean(axis=0), values.std(axis=0, ddof=1) / np.sqrt(n) if n > 1 else np.zeros(values.shape[1:])
+
+
+def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+    """(a) S(k) at the lowest shells (``params["low_shells"]``, the nu window) against the
+    packing fraction, per condition; (b) S(k) and (c) the contact-number spectrum against
+    k at the last saved state before jamming.  Means over the seeds with standard errors.
+    ``inputs``: condition name -> structure file (analysis.structure)."""
+    lo, hi = params["low_shells"]
+    fig, (a, b, c) = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
+    styles = (("C0", "o", "-"), ("C1", "s", "--"), ("C2", "^", ":"), ("C3", "v", "-."), ("C4", "D", "-"))
+    for (label, path), (color, marker, line) in zip(inputs.items(), styles, strict=False):
+        ds = open_dataset(path)
+        tag = f"{label} (μ = {ds.attrs['mu']:g}, {ds.attrs['protocol']})"
+        low = low_k_mean(ds["S_density"].values, lo, hi)  # (seed, state)
+        mean, error = _mean_and_error(low)
+        phi = ds["packing_fraction"].values.mean(axis=0)
+        a.errorbar(phi, mean, yerr=error, marker=marker, ls=line, color=color, ms=3, capsize=2, label=tag)
+        last = last_dilute_state(ds)
+        if last is None:
+            continue
+        k = 2 * np.pi * ds["shell"].values / ds["box_length"].values[:, last].mean()
+        for ax, name in ((b, "S_density"), (c, "S_neighbours")):
+            m, e = _mean_and_error(ds[name].values[:, last, :])
+            ax.errorbar(k, m, yerr=e, marker=marker, ls=line, color=color, ms=2.5, lw=0.8, capsize=1.5,
+                        label=f"{label}, φ = {phi[last]:.3f}")
+    a.set_yscale("log")
+    a.set_xlabel(r"packing fraction $\phi$ (last point: the jammed packing)")
+    a.set_ylabel(rf"$S(k)$, mean over shells {lo}–{hi}")
+    a.axhline(1.0, color="0.5", lw=0.6, ls="--")
+    a.set_title("(a) long-wavelength density fluctuations", fontsize=9)
+    for ax, ylabel, title in ((b, r"$S(k)$", "(b) density, last state before jamming"),
+                              (c, r"$|\sum_j (z_j-\bar z)e^{-ik\cdot r_j}|^2/N$",
+                               "(c) near-contact number, last state before jamming")):
+        log_axes(ax)
+        ax.set_xlabel(r"$k$ [1/length]")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title, fontsize=9)
+        ax.axvline(2 * np.pi * hi / ds["box_length"].values[:, -1].mean(), color="0.7", lw=0.6, ls=":")
+    a.legend(fontsize=6)
+    b.legend(fontsize=6)
+    save_figure(fig, stem)

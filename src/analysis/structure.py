@@ -1,0 +1,190 @@
+"""The structure of the dilute phase along the compression: where do the anomalous
+correlations form?  (Paper Sec. IV.D: they are said to build up while the dilute system
+is compressed, before jamming; issue 11.)
+
+For the N disk centres r_j of a state saved along the compression (the packing file's
+``structure`` dimension) and of the final packing, in a square periodic cell of side L,
+at k = 2 pi n / L (n a pair of integers):
+
+    S(k)   = |sum_j e^{-ik.r_j}|^2 / N                     density structure factor
+    S_z(k) = |sum_j (z_j - <z>) e^{-ik.r_j}|^2 / N          neighbour-number fluctuations
+
+with z_j the number of near contacts of disk j: disks i whose gap |r_ij| - R_i - R_j
+(minimum image) is below ``gap`` (R_i + R_j).  A relaxed dilute state is at rest with no
+overlaps (P = 0), so its contact network is empty; the near contacts are the network it
+is about to form (gap 0 counts only the overlaps, the contacts of a jammed packing).  Both are averaged over the shells
+round(|n|) = 1 .. n_shell of the stress spectra (``analysis.correlations.shell_index``).
+An ideal gas has S = 1 at every k; a hyperuniform state S -> 0 as k -> 0; excess
+long-wavelength density fluctuations show as a low-k S above that of the frictionless
+ensemble at the same packing fraction.
+
+``python -m analysis.structure packings... --out F.nc --n-shell M --gap G`` writes one file per
+condition and size, dimensions (seed, state, shell): the saved states in order, then
+``jammed`` (the final packing).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+from scipy.spatial import cKDTree
+
+from engine.atomic import netcdf_global_attributes
+from engine.packing_io import read_packing, read_structure, write_atomically
+
+from .correlations import shell_index
+
+JAMMED = "jammed"  # the label of the final packing among the states
+
+
+def square_side(box: tuple[float, float], where: str) -> float:
+    """The side of a square cell (the spectra's grid assumes one)."""
+    if abs(box[0] - box[1]) > 1e-9 * max(box):
+        raise ValueError(f"{where}: cell {box[0]} x {box[1]} is not square")
+    return float(box[0])
+
+
+def contact_numbers(positions: np.ndarray, radii: np.ndarray, box_length: float, gap: float = 0.0) -> np.ndarray:
+    """z_j: the disks i with |r_ij| < (1 + gap)(R_i + R_j) (minimum image), (N,) int;
+    gap = 0: the overlapping ones."""
+    tree = cKDTree(np.mod(positions, box_length), boxsize=box_length)
+    pairs = tree.query_pairs(2.0 * (1.0 + gap) * float(radii.max()), output_type="ndarray")
+    counts = np.zeros(len(radii), dtype=int)
+    if len(pairs):
+        d = positions[pairs[:, 0]] - positions[pairs[:, 1]]
+        d -= box_length * np.rint(d / box_length)
+        reach = (1.0 + gap) * (radii[pairs[:, 0]] + radii[pairs[:, 1]])
+        touching = pairs[np.hypot(d[:, 0], d[:, 1]) < reach]
+        np.add.at(counts, touching.ravel(), 1)
+    return counts
+
+
+def shell_structure_factor(positions: np.ndarray, box_length: float, n_shell: int,
+                           weights: np.ndarray | None = None) -> np.ndarray:
+    """|sum_j w_j e^{-ik.r_j}|^2 / N averaged over the shells 1 .. n_shell (w_j = 1: S(k))."""
+    n = np.arange(-n_shell, n_shell + 1)
+    k = 2.0 * np.pi * n / box_length
+    w = np.ones(len(positions)) if weights is None else np.asarray(weights, dtype=float)
+    phase_x = np.exp(-1j * np.outer(k, positions[:, 0]))  # (M, N)
+    phase_y = np.exp(-1j * np.outer(k, positions[:, 1]))
+    density = (phase_x * w) @ phase_y.T  # rho(k_x, k_y), (M, M)
+    power = np.abs(density) ** 2 / len(positions)
+    shells = shell_index(k, box_length)
+    return np.array([power[shells == s].mean() for s in range(1, n_shell + 1)])
+
+
+def state_structure(positions: np.ndarray, radii: np.ndarray, box_length: float, n_shell: int,
+                    gap: float) -> dict:
+    """S(k) and S_z(k) on the shells, the mean near-contact number <z> and the fraction of
+    disks with a near contact, of one state."""
+    z = contact_numbers(positions, radii, box_length, gap)
+    return {"S_density": shell_structure_factor(positions, box_length, n_shell),
+            "S_neighbours": shell_structure_factor(positions, box_length, n_shell, weights=z - z.mean()),
+            "mean_neighbours": float(z.mean()), "touching_fraction": float(np.mean(z > 0))}
+
+
+def packing_states(ds: xr.Dataset, where: str) -> list[tuple[str, float, float, float, float, np.ndarray]]:
+    """(label, target phi, phi, P, L, positions) of the saved states, then of the final packing."""
+    states = [(f"phi>={s.target_packing_fraction:g}", s.target_packing_fraction, s.packing_fraction, s.pressure,
+               square_side(s.box, where), s.positions) for s in read_structure(ds)]
+    final_box = (float(ds.attrs["box_length_x"]), float(ds.attrs["box_length_y"]))
+    states.append((JAMMED, float("nan"), float(ds.attrs["packing_fraction"]), float(ds.attrs["pressure"]),
+                   square_side(final_box, where), ds["position"].values))
+    return states
+
+
+def low_k_mean(values: np.ndarray, first: int, last: int) -> np.ndarray:
+    """Mean over the shells ``first`` .. ``last`` (1-based, the last axis)."""
+    return values[..., first - 1:last].mean(axis=-1)
+
+
+def last_dilute_state(ds: xr.Dataset) -> int | None:
+    """Index of the last saved state before the jammed packing (None if none was saved)."""
+    dilute = [i for i, state in enumerate(ds["state"].values) if state != JAMMED]
+    return dilute[-1] if dilute else None
+
+
+def low_k_log_by_seed(ds: xr.Dataset, state: int, first: int, last: int) -> dict[int, float]:
+    """{seed: ln of the mean S(k) over shells first..last} at one saved state."""
+    values = low_k_mean(ds["S_density"].values[:, state, :], first, last)
+    return {int(seed): float(np.log(v)) for seed, v in zip(ds["seed"].values, values, strict=True)}
+
+
+def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap: float) -> xr.Dataset:
+    """S(k), S_z(k), <z> and the fraction with a near contact per (seed, state, shell) for
+    the packings of one condition and size; every packing must have saved the same states."""
+    if n_shell < 1:
+        raise ValueError(f"n_shell = {n_shell} must be >= 1")
+    if gap < 0:
+        raise ValueError(f"gap = {gap} must be >= 0")
+    rows, labels = [], None
+    for where, ds in packings:
+        states = packing_states(ds, where)
+        these = [s[0] for s in states]
+        if labels is None:
+            labels, targets = these, [s[1] for s in states]
+        elif these != labels:
+            raise ValueError(f"{where}: saved states {these} differ from the others' {labels}")
+        radii = ds["radius"].values
+        rows.append([state_structure(positions, radii, length, n_shell, gap) | {"packing_fraction": phi, "pressure": p,
+                                                                            "box_length": length}
+                     for _, _, phi, p, length, positions in states])
+    first = packings[0][1]
+    dims3, dims2 = ("seed", "state", "shell"), ("seed", "state")
+
+    def stacked(name):
+        return np.array([[state[name] for state in row] for row in rows])
+
+    data = {
+        "S_density": (dims3, stacked("S_density"), {"units": "1", "long_name": "density structure factor S(k), "
+                                                    "shell average"}),
+        "S_neighbours": (dims3, stacked("S_neighbours"), {"units": "1", "long_name": "near-contact-number "
+                                                          "fluctuation spectrum |sum_j (z_j - <z>) e^{-ik.r_j}|^2 / N, "
+                                                          "shell average"}),
+        "mean_neighbours": (dims2, stacked("mean_neighbours"), {"units": "1", "long_name": "mean near-contact "
+                                                                "number <z> (gap below near_contact_gap (R_i + R_j))"}),
+        "touching_fraction": (dims2, stacked("touching_fraction"), {"units": "1", "long_name": "fraction of disks "
+                                                                    "with at least one near contact"}),
+        "packing_fraction": (dims2, stacked("packing_fraction"), {"units": "1", "long_name": "packing fraction"}),
+        "pressure": (dims2, stacked("pressure"), {"units": "force/length", "long_name": "virial pressure"}),
+        "box_length": (dims2, stacked("box_length"), {"units": "length", "long_name": "cell side"}),
+    }
+    coords = {
+        "seed": ("seed", [int(ds.attrs["seed"]) for _, ds in packings]),
+        "state": ("state", labels, {"long_name": "saved state: phi >= its target fraction, or the jammed packing"}),
+        "target_packing_fraction": ("state", np.array(targets), {"units": "1", "long_name": "requested fraction "
+                                                                 "(NaN: the final packing)"}),
+        "shell": ("shell", np.arange(1, n_shell + 1), {"units": "1", "long_name": "shell round(|n|), k = 2 pi n / L"}),
+    }
+    attrs = netcdf_global_attributes("Structure along the compression (S(k), contact-number spectrum)",
+                                     "analysis.structure", f"{len(packings)} packings")
+    attrs |= {name: first.attrs[name] for name in ("mu", "model", "protocol", "n_particles")}
+    attrs["near_contact_gap"] = float(gap)
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("packings", type=Path, nargs="+")
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--n-shell", type=int, required=True, help="shells 1 .. n_shell of k = 2 pi n / L")
+    parser.add_argument("--gap", type=float, required=True,
+                        help="near contact: |r_ij| - R_i - R_j below gap (R_i + R_j)")
+    args = parser.parse_args(argv)
+    try:
+        result = structure_dataset([(str(path), read_packing(path)) for path in args.packings], args.n_shell,
+                                   args.gap)
+        write_atomically(result, args.out)
+        print(f"wrote {args.out}: {result.sizes['seed']} packings, states {list(result['state'].values)}")
+    except (ValueError, OSError, KeyError) as error:  # bad input: one line
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
