@@ -52,6 +52,7 @@ else:
             switch=ensemble_path(role("switch"), LARGEST),
             structure_frictional=structure_path(role("frictional"), LARGEST),
             structure_frictionless=structure_path(role("frictionless"), LARGEST),
+            packings=rules.packings_table.output[0],
         output:
             report(f"{RESULTS}/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
         params:

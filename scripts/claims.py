@@ -8,5 +8,6 @@ roles = snakemake.params.roles  # noqa: F821
 ensembles = {roles[name]: snakemake.input[name] for name in roles}  # noqa: F821
 structures = {name: snakemake.input[f"structure_{name}"] for name in ("frictional", "frictionless")}  # noqa: F821
 claims_markdown(ensembles, roles, snakemake.output[0], snakemake.params.confidence, structures,  # noqa: F821
-                tuple(snakemake.params.low_shells), snakemake.params.resamples)  # noqa: F821
+                tuple(snakemake.params.low_shells), snakemake.params.resamples,  # noqa: F821
+                snakemake.input.packings)  # noqa: F821
 Path(snakemake.log[0]).write_text(f"wrote {snakemake.output[0]}\n")  # noqa: F821

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from analysis.fits import bootstrap_exponent
+from analysis.fits import bootstrap_exponent, paired_exponent_difference
 from analysis.spectrum import hardy_spectrum_nufft
 from analysis.variance import disk_filter, pressure_variance
 from test_correlations import random_contacts
@@ -138,3 +138,20 @@ def test_grid_model_intervals_cover_at_close_to_the_nominal_rate():
                                  seed=int(rng.integers(1 << 30)))
         hits += fit.low < 1.0 < fit.high
     assert 34 <= hits <= 40
+
+
+def test_paired_exponent_difference_cancels_what_the_pairs_share():
+    """Rows sharing a per-seed factor that also tilts the spectrum (a common start state
+    steepening or flattening both): the paired difference recovers nu1 - nu2 = 1 with a
+    narrow interval, although each exponent alone scatters widely from seed to seed."""
+    rng = np.random.default_rng(4)
+    k = np.linspace(0.5, 2.0, 6)
+    seeds = 12
+    tilt = rng.normal(0.0, 1.0, seeds)[:, None]  # shared by the pair
+    noise = lambda: np.exp(rng.normal(0.0, 0.02, (seeds, k.size)))  # noqa: E731
+    first = k ** -(1.0 + tilt) * noise()
+    second = k ** -(0.0 + tilt) * noise()
+    value, low, high = paired_exponent_difference((k, first, (0.4, 2.1)), (k, second, (0.4, 2.1)), resamples=500)
+    assert low < 1.0 < high and high - low < 0.1 and value == pytest.approx(1.0, abs=0.05)
+    with pytest.raises(ValueError, match="differ in number"):
+        paired_exponent_difference((k, first, (0.4, 2.1)), (k, second[:5], (0.4, 2.1)))

@@ -90,3 +90,29 @@ def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callabl
     low, high = interval
     return Exponent(value=value, low=low, high=high, confidence=confidence,
                     n_points=int(inside.sum()), window=(float(window[0]), float(window[1])))
+
+
+def paired_exponent_difference(first: tuple[np.ndarray, np.ndarray, tuple[float, float]],
+                               second: tuple[np.ndarray, np.ndarray, tuple[float, float]], sign: float = -1.0,
+                               confidence: float = 0.95, resamples: int = 1000,
+                               seed: int = 0) -> tuple[float, float, float]:
+    """exponent(first) - exponent(second), each ``(x, rows, window)``: sign * d log y / d log x
+    of the rows' mean over the window.  Rows are paired (row i of both from the same seed);
+    the bootstrap redraws the pairs jointly, so what a pair shares (its start state)
+    cancels.  Returns (value, low, high)."""
+    (x1, rows1, w1), (x2, rows2, w2) = first, second
+    if rows1.shape[0] != rows2.shape[0]:
+        raise ValueError(f"paired rows differ in number: {rows1.shape[0]} and {rows2.shape[0]}")
+    in1, in2 = (x1 >= w1[0]) & (x1 <= w1[1]), (x2 >= w2[0]) & (x2 <= w2[1])
+    if min(in1.sum(), in2.sum()) < 2:
+        raise ValueError(f"fit windows {w1}, {w2} hold {in1.sum()}, {in2.sum()} points; need at least 2")
+
+    def delta(pick):
+        return sign * (log_slope(x1[in1], rows1[pick].mean(axis=0)[in1])
+                       - log_slope(x2[in2], rows2[pick].mean(axis=0)[in2]))
+
+    s = rows1.shape[0]
+    rng = np.random.default_rng(seed)
+    draws = [delta(rng.integers(0, s, s)) for _ in range(resamples)]
+    low, high = percentile_interval(draws, confidence) or (np.nan, np.nan)
+    return delta(np.arange(s)), low, high

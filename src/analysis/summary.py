@@ -9,7 +9,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .fits import paired_exponent_difference
 from .outputs import write_csv, write_text
+from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (
     CONTRADICTED,
@@ -24,7 +26,11 @@ from .verdicts import (
 
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
                    "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
-                   "n_contacts", "compression_cycles", "md_steps", "wall_seconds", "spectrum"]
+                   "n_contacts", "z", "z_no_rattlers", "rattler_fraction", "sliding_fraction", "compression_cycles",
+                   "md_steps", "wall_seconds", "spectrum"]
+STATISTICS = [("jamming_packing_fraction", "φ_J (first jammed state kept)"), ("packing_fraction", "φ at the target"),
+              ("z", "z (all disks)"), ("z_no_rattlers", "z without rattlers"), ("rattler_fraction", "rattlers"),
+              ("sliding_fraction", "sliding contacts")]
 EXPONENT_COLUMNS = ["mu", "model", "protocol", "n_particles", "n_samples", "nu", "nu_low", "nu_high",
                     "nu_block", "nu_block_low", "nu_block_high", "eta", "eta_low", "eta_high",
                     "torque_alpha", "torque_alpha_low", "torque_alpha_high", "nu_plus_eta",
@@ -42,8 +48,10 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
     """``packings``: (packing path, spectrum path) pairs relative to ``root``."""
     rows = []
     for packing, spectrum in packings:
-        attrs, sizes = _attrs(root / packing)
-        rows.append({"path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
+        ds = xr.load_dataset(root / packing, engine="netcdf4")
+        attrs, sizes = dict(ds.attrs), dict(ds.sizes)
+        rows.append(packing_statistics(ds) | {
+                     "path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
@@ -64,6 +72,27 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     write_csv(rows, EXPONENT_COLUMNS, out)
 
 
+def switch_contrast(switch: xr.Dataset, standard: xr.Dataset, confidence: float,
+                    resamples: int) -> tuple[float, float, float, int] | None:
+    """nu_block(switch) - nu_block(standard), seed-paired (the two protocols share seeds and
+    start states), with its bootstrap interval and the number of pairs; None where the
+    ensembles lack per-sample rows or share fewer than 2 seeds."""
+    name = "C_pressure_block_per_sample"
+    if name not in switch or name not in standard:
+        return None
+    seeds_a, seeds_b = list(switch["sample_seed"].values), list(standard["sample_seed"].values)
+    common = sorted((set(seeds_a) & set(seeds_b)) - {-1})
+    if len(common) < 2:
+        return None
+    rows_a = switch[name].values[[seeds_a.index(s) for s in common]]
+    rows_b = standard[name].values[[seeds_b.index(s) for s in common]]
+    value, low, high = paired_exponent_difference(
+        (switch["shell_k"].values, rows_a, tuple(switch.attrs["nu_block_window"])),
+        (standard["shell_k"].values, rows_b, tuple(standard.attrs["nu_block_window"])),
+        confidence=confidence, resamples=resamples)
+    return value, low, high, len(common)
+
+
 def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, int], confidence: float,
                       resamples: int) -> Verdict | None:
     """The beyond-the-paper claim (analysis.structure): seed-paired low-k S(k) of mu = 1
@@ -78,9 +107,39 @@ def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, i
     return dilute_density_excess(log_ratio, phi, shells)
 
 
+def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_particles: int,
+                             confidence: float) -> list[str]:
+    """Markdown: the packing statistics of each role at ``n_particles`` (means with
+    Student-t intervals over packings), then the published values to compare with."""
+    import csv
+
+    with open(packings_csv) as handle:
+        table = list(csv.DictReader(handle))
+    pct = f"{100 * confidence:.0f}%"
+    lines = ["", f"## Packing statistics (N = {n_particles}, means with {pct} intervals over packings)", "",
+             "| condition | packings | " + " | ".join(label for _, label in STATISTICS) + " |",
+             "|---|---|" + "---|" * len(STATISTICS)]
+    for role_name, condition in roles.items():
+        rows = [r for r in table if Path(r["path"]).parts[-3] == condition and int(r["n_particles"]) == n_particles]
+        if not rows:
+            continue
+        cells = []
+        for column, _ in STATISTICS:
+            values = np.array([float(r[column]) for r in rows if r[column] not in ("", "nan")])
+            mean, low, high = mean_interval(values, confidence)
+            digits = 4 if "packing_fraction" in column else 3
+            cells.append(f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]")
+        lines.append(f"| {condition} ({role_name}) | {len(rows)} | " + " | ".join(cells) + " |")
+    lines += ["", "Published values at jamming onset (P → 0, rattlers removed) for 50:50 bidisperse disks of "
+              "diameter ratio 1.4, as here; at the target P = 10, φ and z lie a little above them "
+              "(z − z_J ~ P^(1/3) for Hertz contacts):", ""]
+    lines += [f"- {mu}: {values} — {source}" for mu, (values, source) in LITERATURE.items()]
+    return lines
+
+
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
                     structures: dict[str, Path] | None = None, low_shells: tuple[int, int] = (1, 4),
-                    resamples: int = 1000) -> None:
+                    resamples: int = 1000, packings_csv: Path | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
@@ -94,7 +153,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     frictional = by_role["frictional"]
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
     verdicts = paper_verdicts(*(dict(by_role[r].attrs) for r in ("frictional", "frictional_B", "frictionless",
-                                                                   "switch")), shells, confidence)
+                                                                   "switch")), shells, confidence,
+                              switch_contrast(by_role["switch"], frictional, confidence, resamples))
     counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED)}
     anomaly = verdicts[0].verdict
     sizes = sorted({int(ds.attrs["n_particles"]) for ds in by_role.values()})
@@ -126,6 +186,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                   "so μ = 1 against μ = 0 is also standard against switch.", "",
                   "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|",
                   f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
+    if packings_csv is not None:
+        lines += packing_statistics_lines(packings_csv, roles, max(sizes), confidence)
     lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",
               "Largest relative difference over shells of the shell-averaged radial entries.", "",
               "| condition | N | C̊₁₁ vs C̊₂₂ | C̊₁₁ vs C̊₁₂ | C̊₃₃ vs C̊₄₄ |", "|---|---|---|---|---|"]

@@ -16,6 +16,7 @@ from scipy.stats import norm
 SUPPORTED, CONTRADICTED, UNDECIDED = "supported", "contradicted", "undecided"
 # the smallest anomaly worth the name: half the paper's nu = 1 (and eta = 2 - nu)
 SMALLEST_ANOMALY = 0.5
+FEW_PAIRS = 5  # fewer seed pairs leave a percentile bootstrap unreliable (as analysis.ensemble warns)
 
 
 @dataclass(frozen=True)
@@ -89,6 +90,21 @@ def difference(first: dict, second: dict, name: str, symbol: str, claim: str, ex
     return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
 
 
+def paired_difference(contrast: tuple[float, float, float, int], symbol: str, claim: str,
+                      expected_sign: float) -> Verdict:
+    """A seed-paired difference (value, low, high, pairs) with the claimed sign."""
+    delta, low, high, pairs = contrast
+    statistic = _text(f"Δ{symbol}", delta, low, high) + f" (seed-paired, {pairs} pairs)"
+    test = "paired interval on the claimed side of 0: supported; on the other: contradicted"
+    if pairs < FEW_PAIRS:
+        return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
+    if low * high > 0 and np.sign(delta) == np.sign(expected_sign):
+        return Verdict(claim, statistic, test, SUPPORTED, "the difference excludes 0, with the claimed sign")
+    if low * high > 0:
+        return Verdict(claim, statistic, test, CONTRADICTED, "the difference excludes 0, with the other sign")
+    return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
+
+
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) -> Verdict:
     """Eq. (axial3): the 13, 14, 23, 24 radial entries vanish at every shell.  Bonferroni:
     the largest |z| of the 4 x n_shell entries against the two-sided normal quantile at
@@ -108,7 +124,6 @@ def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) 
 
 # the smallest excess of long-wavelength density fluctuations worth the name (beyond the paper)
 SMALLEST_EXCESS = 0.2
-FEW_PAIRS = 5  # fewer seed pairs leave a percentile bootstrap unreliable (as analysis.ensemble warns)
 
 
 def paired_mean_difference(first: dict[int, float], second: dict[int, float], confidence: float,
@@ -161,9 +176,13 @@ def identity_violations(c: np.ndarray) -> dict[str, float]:
 
 
 def paper_verdicts(frictional: dict, model_b: dict, frictionless: dict, switch: dict,
-                   shells: tuple[np.ndarray, np.ndarray], confidence: float) -> list[Verdict]:
+                   shells: tuple[np.ndarray, np.ndarray], confidence: float,
+                   switch_contrast: tuple[float, float, float, int] | None = None) -> list[Verdict]:
     """Every claim of the paper the study tests, in the paper's order; the dicts are the
-    ensembles' attributes, ``shells`` the frictional ensemble's C_radial_shell and error."""
+    ensembles' attributes, ``shells`` the frictional ensemble's C_radial_shell and error,
+    ``switch_contrast`` the seed-paired nu_block(switch) - nu_block(standard) with its
+    interval and number of pairs (independent ensembles where None)."""
+    switch_claim = "the friction switch removes the anomaly: ν(switch) < ν(standard) (Sec. IV.C, Fig. 9)"
     return [
         anomalous_pressure(frictional, "μ = 1, model A"),
         anomalous_pressure(model_b, "μ = 1, model B"),
@@ -176,8 +195,8 @@ def paper_verdicts(frictional: dict, model_b: dict, frictionless: dict, switch: 
                    -1.0),
         exponent_near(frictional, "nu_plus_eta_grid", "ν + η_grid", 2.0, "ν = 2 − η, μ = 1 (Sec. IV.B)"),
         positive_exponent(frictional, "torque_alpha", "α", "torque hyperuniform: C̊₄₄ ~ k^α, α > 0 (Fig. 5b)"),
-        difference(switch, frictional, "nu_block", "ν_block",
-                   "the friction switch removes the anomaly: ν(switch) < ν(standard) (Sec. IV.C, Fig. 9)", -1.0),
+        (paired_difference(switch_contrast, "ν_block", switch_claim, -1.0) if switch_contrast is not None
+         else difference(switch, frictional, "nu_block", "ν_block", switch_claim, -1.0)),
         exponent_near(switch, "nu_block", "ν_block", 0.0, "friction switch: normal pressure fluctuations (Fig. 9)"),
         off_diagonal_blocks_vanish(shells[0], shells[1], confidence),
     ]

@@ -1,0 +1,38 @@
+"""Rattlers, coordination and sliding contacts of analysis.packing_stats on networks of known answer."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from analysis.packing_stats import mean_interval, rattler_mask, sliding_fraction
+
+
+def test_rattlers_are_removed_until_none_is_left():
+    """A triangle 0-1-2 with disk 3 hanging on 0 and disk 4 alone: with friction (two
+    contacts hold a disk) 3 and 4 rattle; without (three needed) the triangle goes too,
+    once 3 is gone."""
+    i, j = np.array([0, 0, 1, 0]), np.array([1, 2, 2, 3])
+    assert list(np.nonzero(rattler_mask(i, j, 5, 2))[0]) == [3, 4]
+    assert rattler_mask(i, j, 5, 3).all()
+    # a square of four disks each touching the other three is frictionlessly stable
+    i4, j4 = np.array([0, 0, 0, 1, 1, 2]), np.array([1, 2, 3, 2, 3, 3])
+    assert not rattler_mask(i4, j4, 4, 3).any()
+
+
+def test_sliding_contacts_are_those_at_the_coulomb_limit():
+    branch = np.array([[1.0, 0.0], [0.0, 2.0], [1.0, 1.0]])
+    normal = branch / np.linalg.norm(branch, axis=1)[:, None]
+    tangent = np.column_stack([-normal[:, 1], normal[:, 0]])
+    f_n, f_t = np.array([-2.0, -1.0, -3.0]), np.array([0.5 * 2.0, -1.0, 0.999 * 3.0])  # |F_t|/|F_n| 0.5, 1, 0.999
+    force = f_n[:, None] * normal + f_t[:, None] * tangent
+    assert sliding_fraction(branch, force, 0.5) == 1.0  # every one at or above 0.5 (the first at it)
+    assert sliding_fraction(branch, force, 0.9995) == pytest.approx(1 / 3)
+    assert sliding_fraction(branch, force, 1.0) == pytest.approx(1 / 3)  # only the 2nd, at exactly 1
+    assert sliding_fraction(branch, force, 0.0) == 0.0
+
+
+def test_mean_interval_is_the_student_t_interval():
+    values = np.array([1.0, 2.0, 3.0, 4.0])
+    mean, low, high = mean_interval(values, 0.95)
+    assert mean == 2.5 and high - mean == pytest.approx(3.182446 * np.std(values, ddof=1) / 2, rel=1e-6)
