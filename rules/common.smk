@@ -21,7 +21,7 @@ wildcard_constraints:
     condition="|".join(CONDITIONS) or "NONE",
     n=r"\d+",
     seed=r"\d+",
-    figure=r"fig\d_\w+|protocol_trace|structure_compression",
+    figure=r"fig\d_\w+|protocol_trace|structure_compression|finite_size",
 
 
 def missing_roles(names):
@@ -150,6 +150,10 @@ def figure_inputs():
         available[figure] = {name: path(ROLES[r]) for name, (r, path) in inputs.items()}
     available["protocol_trace"] = {name: packing_path(name, largest, 1) for name in CONDITIONS}
     available["structure_compression"] = {name: structure_path(name, largest) for name in CONDITIONS}
+    if len(SIZES) >= 2:
+        available["finite_size"] = {"exponents": f"{RESULTS}/summary/exponents.csv"}
+    else:
+        print("skipping finite_size: the study has one size (config sizes:)", file=sys.stderr)
     return available
 
 

@@ -36,3 +36,16 @@ def test_mean_interval_is_the_student_t_interval():
     values = np.array([1.0, 2.0, 3.0, 4.0])
     mean, low, high = mean_interval(values, 0.95)
     assert mean == 2.5 and high - mean == pytest.approx(3.182446 * np.std(values, ddof=1) / 2, rel=1e-6)
+
+
+def test_weighted_trend_recovers_a_line_and_weighs_by_the_errors():
+    from analysis.figures.finite_size import weighted_trend
+
+    x = np.array([0.01, 0.02, 0.04, 0.08])
+    a, b, error = weighted_trend(x, 1.0 - 5.0 * x, np.full(4, 0.1))
+    assert a == pytest.approx(1.0) and b == pytest.approx(-5.0) and error > 0
+    # an outlier with a huge error bar barely moves the intercept
+    y = 1.0 - 5.0 * x
+    y[-1] += 10.0
+    a, _, _ = weighted_trend(x, y, np.array([0.1, 0.1, 0.1, 1e4]))
+    assert a == pytest.approx(1.0, abs=1e-6)

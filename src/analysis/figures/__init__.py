@@ -15,7 +15,7 @@ from pathlib import Path
 FIGURES = (
     "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
     "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol",
-    "protocol_trace", "structure_compression",
+    "protocol_trace", "structure_compression", "finite_size",
 )
 
 

@@ -1,0 +1,68 @@
+"""The exponents against system size (issue 10): nu_block, eta_grid and the torque alpha
+of every condition, with their intervals, against 1/sqrt(N) (proportional to 1/L), and a
+weighted linear trend in 1/sqrt(N) extrapolated to the infinite cell."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from .common import plt, save_figure
+
+PANELS = (("nu_block", r"$\nu$ (11, 12, 21, 22 block)", (1.0, 0.0)),
+          ("eta_grid", r"$\eta_{\rm grid}$", (1.0, 2.0)),
+          ("torque_alpha", r"torque $\alpha$ of $\mathring{C}_{44} \sim k^{\alpha}$", ()))
+
+
+def weighted_trend(x: np.ndarray, y: np.ndarray, sigma: np.ndarray) -> tuple[float, float, float]:
+    """Weighted least-squares line y = a + b x (weights 1/sigma^2): (a, b, standard error of a)."""
+    w = 1.0 / sigma**2
+    design = np.column_stack([np.ones_like(x), x])
+    normal = design.T @ (design * w[:, None])
+    a, b = np.linalg.solve(normal, design.T @ (w * y))
+    return float(a), float(b), float(np.sqrt(np.linalg.inv(normal)[0, 0]))
+
+
+def _rows(path: Path) -> dict[str, list[dict]]:
+    with open(path) as handle:
+        table = list(csv.DictReader(handle))
+    by_condition: dict[str, list[dict]] = {}
+    for row in table:
+        by_condition.setdefault(row["condition"], []).append(row)
+    return {c: sorted(rows, key=lambda r: int(r["n_particles"])) for c, rows in by_condition.items()}
+
+
+def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+    """``inputs["exponents"]``: exponents.csv (one row per condition and size).  Intervals
+    are the ensembles' bootstrap intervals; the trend line weighs each size by the inverse
+    square of its interval's half-width (a rough standard error), and its intercept at
+    1/sqrt(N) = 0 is given with that weighting's standard error."""
+    conditions = _rows(inputs["exponents"])
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
+    sizes = sorted({int(r["n_particles"]) for rows in conditions.values() for r in rows})
+    for ax, (name, label, references) in zip(axes, PANELS, strict=True):
+        for (condition, rows), color in zip(conditions.items(), ("C0", "C1", "C2", "C3", "C4", "C5"), strict=False):
+            n = np.array([int(r["n_particles"]) for r in rows])
+            value = np.array([float(r[name]) for r in rows])
+            low, high = (np.array([float(r[f"{name}_{end}"]) for r in rows]) for end in ("low", "high"))
+            x = n ** -0.5
+            ax.errorbar(x, value, yerr=[value - low, high - value], fmt="o", color=color, ms=4, capsize=2,
+                        label=condition)
+            half = np.maximum((high - low) / 2, 1e-6)
+            if len(n) >= 2 and np.all(np.isfinite(value)):
+                a, b, error = weighted_trend(x, value, half)
+                line = np.array([0.0, x.max()])
+                ax.plot(line, a + b * line, "--", color=color, lw=0.8, label=f"  trend → {a:.2f} ± {error:.2f}")
+        for reference in references:
+            ax.axhline(reference, color="0.6", lw=0.6, ls=":")
+        ax.set_xlim(left=-0.002)
+        ax.set_xticks([0.0] + [m ** -0.5 for m in sizes], ["∞"] + [str(m) for m in sizes], fontsize=7)
+        ax.set_xlabel(r"N (axis linear in $1/\sqrt{N} \propto 1/L$)")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=6)
+    axes[0].set_title("(a) pressure exponent ν", fontsize=9)
+    axes[1].set_title("(b) variance exponent η", fontsize=9)
+    axes[2].set_title("(c) torque exponent α", fontsize=9)
+    save_figure(fig, stem)
