@@ -1,0 +1,27 @@
+# The committed reference study (issue 11): the four conditions at N = 1024 and 2048,
+# 16 packings each, with the paper's protocol as config/engine.yaml sets it (compression
+# only from the dilute phi = 0.30 at the paper's rate 5e-4 per unit time, stages of 5e-3,
+# adaptive relaxations and timestep), run on this project's 2-core machine and committed
+# under results/reference/ (packings, ensembles, structure files, tables, figures).
+#     ./study.sh --configfile config/reference.yaml
+# redraws every figure and table from the committed packings (spectra are recomputed; no
+# packing job runs).  Why these sizes: the cost per packing measured at the paper's rate
+# (README, "Reference study") allows N = 2048 with 16 samples of the four conditions in
+# about 10 hours of this machine; N = 16000 takes over an hour per packing on 2 cores.
+engine: {}                      # config/engine.yaml alone: the paper's schedule
+conditions:
+  - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
+  - {name: frictional_B, mu: 1.0, model: B, protocol: standard}
+  - {name: frictionless, mu: 0.0, model: A, protocol: standard}
+  - {name: switch, mu: 1.0, model: A, protocol: friction_switch}
+sizes: [1024, 2048]
+samples: 16
+results: results/reference
+analysis:
+  n_max: 48                     # k up to 2 pi 48 / L ~ 8 at N = 2048 (L ~ 38), past the first peak
+  tolerance: 1.0e-12
+  nu_shells: [1, 6]             # k in [2 pi/L, ~1] at N = 2048 (L ~ 38): the paper's window scaled
+  eta_window_fraction: [0.028, 0.236]  # the paper's R in [3, 25] at L ~ 106, as fractions of L
+  radii: 16
+  field_cutoff: 2.0
+  resamples: 1000
