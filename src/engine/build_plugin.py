@@ -21,7 +21,7 @@ import tempfile
 from pathlib import Path
 
 PLUGIN_SOURCES = ("pair_hertz_mindlin_2d.cpp", "plugin_init.cpp")
-PLUGIN_HEADERS = ("pair_hertz_mindlin_2d.h", "lammpsplugin_abi.h")
+PLUGIN_HEADERS = ("contact_law.h", "pair_hertz_mindlin_2d.h", "lammpsplugin_abi.h")
 SOURCE_DIR = Path(__file__).resolve().parent / "plugin"
 BUILD_DIR = SOURCE_DIR / "build"
 

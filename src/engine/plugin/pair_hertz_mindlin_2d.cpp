@@ -46,8 +46,7 @@ inline int new_slot(double *partners, double *shear, double tag)
 }    // namespace
 
 PairHertzMindlin2D::PairHertzMindlin2D(LAMMPS *lmp) :
-    Pair(lmp), kn_(-1.0), kt_(-1.0), gamman_(0.0), gammat_(0.0), mu_(-1.0), model_(-1),
-    cap_total_(0), rolling_radius_(0), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
+    Pair(lmp), model_given_(false), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
     local_max_omega2_(0.0), local_max_overlap_(0.0), local_nonfinite_(0), idx_partner_(-1),
     idx_shear_(-1), list_synced_(false), fix_id_("HM2D_HISTORY"), sync_fix_id_("HM2D_SYNC")
 {
@@ -91,37 +90,39 @@ void PairHertzMindlin2D::settings(int narg, char **arg)
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     const char *val = arg[iarg + 1];
-    if (key == "kn") kn_ = utils::numeric(FLERR, val, false, lmp);
-    else if (key == "kt") kt_ = utils::numeric(FLERR, val, false, lmp);
-    else if (key == "gamma_n") gamman_ = utils::numeric(FLERR, val, false, lmp);
-    else if (key == "gamma_t") gammat_ = utils::numeric(FLERR, val, false, lmp);
-    else if (key == "mu") mu_ = utils::numeric(FLERR, val, false, lmp);
+    if (key == "kn") law_.kn = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "kt") law_.kt = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "gamma_n") law_.gamma_n = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "gamma_t") law_.gamma_t = utils::numeric(FLERR, val, false, lmp);
+    else if (key == "mu") law_.mu = utils::numeric(FLERR, val, false, lmp);
     else if (key == "model") {
       const std::string m = val;
-      if (m == "A") model_ = 0;
-      else if (m == "B") model_ = 1;
+      model_given_ = true;
+      if (m == "A") law_.model = hm2d::Model::A;
+      else if (m == "B") law_.model = hm2d::Model::B;
       else error->all(FLERR, "pair_style hertz/mindlin/2d: unknown model '{}' (expected A or B)", m);
     } else if (key == "cap") {
       const std::string c = val;
-      if (c == "elastic") cap_total_ = 0;
-      else if (c == "total") cap_total_ = 1;
+      if (c == "elastic") law_.cap = hm2d::Cap::Elastic;
+      else if (c == "total") law_.cap = hm2d::Cap::Total;
       else error->all(FLERR, "pair_style hertz/mindlin/2d: cap must be 'elastic' or 'total', not '{}'", c);
     } else if (key == "rolling") {
       const std::string c = val;
-      if (c == "paper") rolling_radius_ = 0;
-      else if (c == "radius_weighted") rolling_radius_ = 1;
+      if (c == "paper") law_.rolling = hm2d::Rolling::Paper;
+      else if (c == "radius_weighted") law_.rolling = hm2d::Rolling::RadiusWeighted;
       else error->all(FLERR, "pair_style hertz/mindlin/2d: rolling must be 'paper' or 'radius_weighted', not '{}'", c);
     } else if (key == "steps_per_collision") steps_per_collision_ = utils::numeric(FLERR, val, false, lmp);
     else if (key == "max_overlap") max_overlap_ = utils::numeric(FLERR, val, false, lmp);
     else if (key == "check_every") check_every_ = utils::inumeric(FLERR, val, false, lmp);
     else error->all(FLERR, "pair_style hertz/mindlin/2d: unknown keyword '{}'", key);
   }
-  if (kn_ <= 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: kn must be given and > 0");
-  if (kt_ <= 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: kt must be given and > 0");
-  if (gamman_ < 0.0 || gammat_ < 0.0)
+  if (law_.kn <= 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: kn must be given and > 0");
+  if (law_.kt <= 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: kt must be given and > 0");
+  if (law_.gamma_n < 0.0 || law_.gamma_t < 0.0)
     error->all(FLERR, "pair_style hertz/mindlin/2d: gamma_n and gamma_t must be >= 0");
-  if (mu_ < 0.0) error->all(FLERR, "pair_style hertz/mindlin/2d: mu must be given and >= 0 (got {})", mu_);
-  if (model_ < 0) error->all(FLERR, "pair_style hertz/mindlin/2d: model must be given (A or B)");
+  if (law_.mu < 0.0)
+    error->all(FLERR, "pair_style hertz/mindlin/2d: mu must be given and >= 0 (got {})", law_.mu);
+  if (!model_given_) error->all(FLERR, "pair_style hertz/mindlin/2d: model must be given (A or B)");
   if (steps_per_collision_ <= 0.0 || max_overlap_ <= 0.0 || check_every_ < 1)
     error->all(FLERR, "pair_style hertz/mindlin/2d: steps_per_collision, max_overlap, check_every must be > 0");
 }
@@ -226,63 +227,21 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
       const double rinv = 1.0 / r;
       const double nx = dx * rinv, ny = dy * rinv;    // n_ij = r_ij / |r_ij|
       const double tx = -ny, ty = nx;           // t_ij = n_ij rotated by +pi/2
-      const double overlap = radsum - r;        // Delta^(n)
-      const double reff = radius[i] * radius[j] / radsum;
-      const double sq = std::sqrt(overlap * reff);
-      const double knc = kn_ * sq, ktc = kt_ * sq, gnc = gamman_ * sq, gtc = gammat_ * sq;
-
       const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1];
-      const double vn = vx * nx + vy * ny;
-      // Eq. (rotation): lever |r_ij|/2 on both (paper), or R_i and R_j (LAMMPS convention)
-      const double spin = rolling_radius_ ? radius[i] * omega[i][2] + radius[j] * omega[j][2]
-                                          : 0.5 * (omega[i][2] + omega[j][2]) * r;
-      const double vt = vx * tx + vy * ty - spin;
-
-      const double fn_el = knc * overlap;
-      const double fn = fn_el - 0.5 * gnc * vn;
-      const double cap = mu_ * MAX(cap_total_ ? fn : fn_el, 0.0);
-
-      double s = shear_i[jj];
-      if (update_history) s += vt * dt;
-
-      double fs;
-      bool sliding = false;
-      if (model_ == 0) {    // model A: abrupt Coulomb limit
-        fs = -ktc * s - 0.5 * gtc * vt;
-        if (std::fabs(fs) > cap) {
-          fs = std::copysign(cap, fs);
-          s = -fs / ktc;    // spring force equals the cap
-          sliding = true;
-        }
-      } else {    // model B: Eq. (Ft), |F_t| reaches cap at |s| = t* = cap / k_t
-        const double tstar = cap / ktc;
-        double spring;
-        if (std::fabs(s) >= tstar) {
-          s = std::copysign(tstar, s);
-          spring = -std::copysign(cap, s);
-          sliding = true;
-        } else {
-          const double u = std::fabs(s) / tstar;
-          spring = -ktc * (1.0 + u - u * u) * s;
-        }
-        fs = spring - 0.5 * gtc * vt;
-        if (std::fabs(fs) > cap) {
-          fs = std::copysign(cap, fs);
-          sliding = true;
-        }
-      }
+      const hm2d::ContactState state{r,       radius[i],   radius[j],   vx * nx + vy * ny,
+                                     vx * tx + vy * ty, omega[i][2], omega[j][2], shear_i[jj]};
+      const hm2d::Contact c = hm2d::evaluate_contact(law_, state, dt, update_history);
+      const double fn = c.normal_force, fs = c.tangential_force;
 
       if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
 
       if (update_history) {
-        shear_i[jj] = s;
+        shear_i[jj] = c.tangential_displacement;
         touch_i[jj] = 1;
       }
 
       const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // F_ij, force on i from j
-      // Eq. (total): -|r_ij| F_t / 2 on both (paper), or -R_i F_t on i and -R_j F_t on j
-      const double tau_i = rolling_radius_ ? -radius[i] * fs : -0.5 * r * fs;
-      const double tau_j = rolling_radius_ ? -radius[j] * fs : tau_i;
+      const double tau_i = -c.lever_i * fs, tau_j = -c.lever_j * fs;    // Eq. (total)
       {
         f[i][0] += fx;
         f[i][1] += fy;
@@ -295,29 +254,16 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
       }
 
       if (check_now) {    // contact frequencies for the timestep check
-        const double inv_m = 1.0 / rmass[i] + 1.0 / rmass[j];
-        const double inv_i = 2.0 / (rmass[i] * radius[i] * radius[i]) + 2.0 / (rmass[j] * radius[j] * radius[j]);
-        double omega2 = 1.5 * knc * inv_m;    // d(F_n)/d(Delta) = 3/2 k_n
-        // tangential mode: lever^2 / I of each grain, |r_ij|/2 (paper) or R (radius weighted)
-        const double rot = rolling_radius_ ? 2.0 / rmass[i] + 2.0 / rmass[j] : 0.25 * r * r * inv_i;
-        if (mu_ > 0.0) omega2 = MAX(omega2, (model_ == 1 ? 4.0 / 3.0 : 1.0) * ktc * (inv_m + rot));
+        const double omega2 = hm2d::contact_frequency_squared(law_, c, r, radius[i], radius[j], rmass[i], rmass[j]);
         local_max_omega2_ = MAX(local_max_omega2_, omega2);
-        local_max_overlap_ = MAX(local_max_overlap_, overlap / MIN(radius[i], radius[j]));
+        local_max_overlap_ = MAX(local_max_overlap_, c.overlap / MIN(radius[i], radius[j]));
       }
       const double weight = (j < nlocal) ? 1.0 : 0.5;
       ncontact += weight;
-      if (sliding && mu_ > 0.0) nslide += weight;
+      if (c.sliding && law_.mu > 0.0) nslide += weight;
 
       if (evflag) {
-        double evdwl = 0.0;
-        if (eflag) {
-          evdwl = 0.4 * knc * overlap * overlap;    // Hertz: (2/5) k_n' sqrt(R) Delta^(5/2)
-          if (model_ == 0 || cap <= 0.0) evdwl += 0.5 * ktc * s * s;
-          else {
-            const double tstar = cap / ktc, as = std::fabs(s);
-            evdwl += ktc * (0.5 * s * s + as * s * s / (3.0 * tstar) - s * s * s * s / (4.0 * tstar * tstar));
-          }
-        }
+        const double evdwl = eflag ? hm2d::contact_energy(law_, c) : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, 0.0, dx, dy, 0.0);
       }
     }

@@ -1,5 +1,7 @@
 /* pair_style hertz/mindlin/2d: the frictional contact law of Lemaitre, Mondal,
- * Procaccia & Roy, Phys. Rev. B 103, 054110 (2021), Sec. II, for disks in 2D.
+ * Procaccia & Roy, Phys. Rev. B 103, 054110 (2021), Sec. II, for disks in 2D.  The law
+ * itself is contact_law.h (hm2d::evaluate_contact); this class is its LAMMPS plumbing:
+ * settings, the neighbour loop, the contact history, the stability checks.
  *
  *   normal:      F_n = k_n' sqrt(D R) D n - (gamma_n' sqrt(D R) / 2) v_n        Eq. (forces)
  *   history:     dDt/dt = v_ij . t_ij - (w_i + w_j) r_ij / 2                     Eq. (rotation)
@@ -24,6 +26,7 @@
 #ifndef HM2D_PAIR_HERTZ_MINDLIN_2D_H
 #define HM2D_PAIR_HERTZ_MINDLIN_2D_H
 
+#include "contact_law.h"
 #include "fix.h"
 #include "pair.h"
 
@@ -48,13 +51,8 @@ class PairHertzMindlin2D : public Pair {
   void history_to_atoms();    // neighbour-list history -> per-atom arrays (fix hm2d/history)
 
  private:
-  // contact-law parameters (see the config file for units and reasons)
-  double kn_, kt_;            // k_n', k_t'   [force / length^(3/2)]
-  double gamman_, gammat_;    // gamma_n', gamma_t' [mass / (time length^(1/2))]
-  double mu_;                 // Coulomb coefficient
-  int model_;                 // 0 = model A (abrupt), 1 = model B (smooth, Eq. Ft)
-  int cap_total_;             // 1: cap uses elastic + damping normal force, 0: elastic only
-  int rolling_radius_;        // 0: paper, lever |r_ij|/2; 1: lever R_i, R_j (LAMMPS/LIGGGHTS)
+  hm2d::LawParameters law_;    // contact-law constants (config/engine.yaml: units and reasons)
+  bool model_given_;           // pair_style named the model (A or B)
   double steps_per_collision_;    // minimum MD steps per Hertz collision
   double max_overlap_;            // largest overlap / smaller radius before "runaway"
   int check_every_;               // steps between global stability checks
