@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.outputs import write_csv
-from engine.contact_law import find_overlapping_pairs
+from engine.cell import PeriodicCell
 from engine.initial_state import random_start
 from engine.lammps_system import create_system, read_state
 from engine.params import engine_parameters
@@ -82,7 +82,7 @@ def main() -> None:
         for style in styles:
             results[style].append(throughput(state, style, args.steps))
     if rank == 0:
-        z = 2 * len(find_overlapping_pairs(state.positions, state.radii, state.box)) / args.n
+        z = 2 * len(PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)) / args.n
         phi = np.pi * np.sum(state.radii**2) / (state.box[0] * state.box[1])
         print(f"dense packing: N = {args.n}, phi = {phi:.3f}, contacts per disk = {z:.2f}, {args.steps} steps per run, "
               f"best of {args.repeats}")

@@ -24,7 +24,8 @@ from analysis.network import ContactNetwork
 from analysis.outputs import save_figure, write_csv
 from analysis.spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 from analysis.variance import pressure_variance
-from engine.contact_law import evaluate_contacts, find_overlapping_pairs
+from engine.cell import PeriodicCell
+from engine.contact_law import evaluate_contacts
 from engine.params import engine_parameters
 
 TOLERANCES = (1e-3, 1e-6, 1e-9, 1e-10, 1e-11, 1e-12, 1e-14)
@@ -38,7 +39,7 @@ def dense_network(n: int) -> ContactNetwork:
 
     state = dense_packing(n, seed=2)[0]
     p = engine_parameters()
-    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    pairs = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii, state.box,
                                  np.zeros(len(pairs)), p.law())
     return ContactNetwork(state.positions, contacts.i, contacts.j, contacts.branch, contacts.force, state.box[0])

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from engine.contact_law import LawParameters, find_overlapping_pairs
+from engine.cell import PeriodicCell
+from engine.contact_law import LawParameters
 from engine.lammps_system import create_system
 from engine.runtime import start_lammps
 from engine.state import DiskState, StabilityChecks
@@ -36,7 +37,7 @@ def random_overlapping_state(seed: int, rows: int = 8, spacing: float = 0.82, no
     state = DiskState(positions=np.mod(positions, box), radii=radii, box=box,
                       velocities=rng.normal(0.0, 0.3, size=(n, 2)), omegas=rng.normal(0.0, 1.0, size=n))
     fill = np.zeros(n, dtype=int)
-    for i, j in find_overlapping_pairs(positions, radii, state.box):
+    for i, j in PeriodicCell(state.box).overlapping_pairs(positions, radii):
         value = rng.uniform(-history_scale, history_scale)
         for a, b in ((i, j), (j, i)):
             state.partners[a, fill[a]] = b + 1

@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from engine.contact_law import evaluate_contacts, find_overlapping_pairs
+from engine.cell import PeriodicCell
+from engine.contact_law import evaluate_contacts
 from engine.lammps_system import read_forces, read_state
 from engine.packing_io import read_packing
 from engine.simulate import make_packing, parameters_from_args
@@ -109,7 +110,7 @@ def test_slip_rule_never_exceeds_the_cap_nor_creates_energy(model):
         force, torque = read_forces(lmp)
         v_half = after.velocities - 0.5 * dt * force  # what the plugin saw (velocity Verlet)
         w_half = after.omegas - 0.5 * dt * torque / (0.5 * after.radii**2)
-        pairs = find_overlapping_pairs(after.positions, after.radii, after.box)
+        pairs = PeriodicCell(after.box).overlapping_pairs(after.positions, after.radii)
         old = before.pair_tangential_displacement(pairs)
         trial = evaluate_contacts(pairs, after.positions, v_half, w_half, after.radii, after.box, old, no_slip,
                                   dt=dt, update_history=True).tangential_displacement

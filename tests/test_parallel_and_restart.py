@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.contact_law import find_overlapping_pairs
+from engine.cell import PeriodicCell
 from engine.lammps_system import read_forces, read_state, restore_system
 from engine.packing_io import read_packing
 from engine.runtime import start_lammps
@@ -67,7 +67,7 @@ def test_restart_file_continues_identically(tmp_path):
     resumed = read_state(lmp), read_forces(lmp)
     lmp.close()
 
-    pairs = find_overlapping_pairs(straight[0].positions, straight[0].radii, straight[0].box)
+    pairs = PeriodicCell(straight[0].box).overlapping_pairs(straight[0].positions, straight[0].radii)
     assert np.allclose(resumed[0].positions, straight[0].positions, rtol=0, atol=1e-13)
     history = [run[0].pair_tangential_displacement(pairs) for run in (resumed, straight)]
     assert np.max(np.abs(history[0] - history[1])) < 1e-14
@@ -124,6 +124,6 @@ def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
 
     (f_default, s_default), (f_rebuilt, s_rebuilt) = run(False), run(True)
     assert np.max(np.abs(f_default - f_rebuilt)) < 1e-11 * np.max(np.abs(f_default))
-    pairs = find_overlapping_pairs(s_default.positions, s_default.radii, s_default.box)
+    pairs = PeriodicCell(s_default.box).overlapping_pairs(s_default.positions, s_default.radii)
     history = [state.pair_tangential_displacement(pairs) for state in (s_default, s_rebuilt)]
     assert np.max(np.abs(history[0] - history[1])) < 1e-13

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.contact_law import evaluate_contacts, find_overlapping_pairs, net_force_and_torque
+from engine.cell import PeriodicCell
+from engine.contact_law import evaluate_contacts, net_force_and_torque
 from engine.lammps_system import read_forces, read_state
 from engine_helpers import lammps_with, law, random_overlapping_state
 
@@ -27,7 +28,7 @@ def test_setup_forces_match_reference(model, mu, cap):
     force, torque = read_forces(lmp)
     lmp.close()
 
-    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    pairs = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
     assert len(pairs) > 20
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
                                  state.box, state.pair_tangential_displacement(pairs), contact_law)
@@ -59,8 +60,8 @@ def test_one_step_history_update_matches_reference(model, mu, rolling):
     v_half = after.velocities - 0.5 * dt * force
     inertia = 0.5 * after.radii**2
     w_half = after.omegas - 0.5 * dt * torque / inertia
-    pairs_before = find_overlapping_pairs(state.positions, state.radii, state.box)
-    pairs = find_overlapping_pairs(after.positions, after.radii, after.box)
+    pairs_before = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
+    pairs = PeriodicCell(after.box).overlapping_pairs(after.positions, after.radii)
     assert np.array_equal(pairs, pairs_before)  # no contact made or lost in one step
     contacts = evaluate_contacts(pairs, after.positions, v_half, w_half, after.radii, after.box,
                                  state.pair_tangential_displacement(pairs), contact_law, dt=dt, update_history=True)
@@ -82,7 +83,7 @@ def test_radius_weighted_torques_use_each_grains_radius():
     grains of a bidisperse contact get torques in the ratio of their radii."""
     state = random_overlapping_state(seed=11)
     contact_law = law("A", 1.0, rolling="radius_weighted")
-    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    pairs = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
                                  state.box, state.pair_tangential_displacement(pairs), contact_law)
     mixed = state.radii[pairs[:, 0]] != state.radii[pairs[:, 1]]

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from engine.contact_law import find_overlapping_pairs
+from engine.cell import PeriodicCell
 from engine.packing_io import read_packing, read_structure, read_trace
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
@@ -93,7 +93,7 @@ def test_contacts_are_consistent_with_positions_and_net_forces(made):
     assert np.all((pos >= 0) & (pos < np.array(box)))
     i, j = ds["contact_i"].values, ds["contact_j"].values
     assert np.all(i < j)
-    pairs = find_overlapping_pairs(pos, radius, box)
+    pairs = PeriodicCell(box).overlapping_pairs(pos, radius)
     assert np.array_equal(pairs, np.stack([i, j], axis=1))
     d = pos[i] - pos[j]
     d -= np.array(box) * np.round(d / np.array(box))

@@ -8,6 +8,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from engine.cell import PeriodicCell
+
 
 class PackingError(ValueError):
     """A packing file cannot be analysed; the message says why."""
@@ -89,8 +91,7 @@ def network_from_dataset(ds: xr.Dataset, box_tolerance: float = 1e-12) -> Contac
         raise PackingError(f"{int(outside.sum())} positions lie outside the cell [0, {lx}) (first: particle "
                            f"{int(np.argmax(outside))}); box and positions do not match")
     # the branch must be the minimum image of r_i - r_j in this cell
-    d = positions[i] - positions[j]
-    d -= lx * np.round(d / lx)
+    d = PeriodicCell.square(lx).minimum_image(positions[i] - positions[j])
     mismatch = np.max(np.abs(d - branch))
     if mismatch > 1e-8 * lx:
         raise PackingError(f"branch vectors differ from the minimum image of r_i - r_j by up to {mismatch:.3g}; "

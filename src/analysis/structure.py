@@ -31,9 +31,9 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-from scipy.spatial import cKDTree
 
 from engine.atomic import netcdf_global_attributes
+from engine.cell import PeriodicCell
 from engine.packing_io import read_packing, read_structure, write_atomically
 
 from .correlations import shell_index
@@ -43,24 +43,14 @@ JAMMED = "jammed"  # the label of the final packing among the states
 
 def square_side(box: tuple[float, float], where: str) -> float:
     """The side of a square cell (the spectra's grid assumes one)."""
-    if abs(box[0] - box[1]) > 1e-9 * max(box):
-        raise ValueError(f"{where}: cell {box[0]} x {box[1]} is not square")
-    return float(box[0])
+    return PeriodicCell(box).side(where)
 
 
 def contact_numbers(positions: np.ndarray, radii: np.ndarray, box_length: float, gap: float = 0.0) -> np.ndarray:
     """z_j: the disks i with |r_ij| < (1 + gap)(R_i + R_j) (minimum image), (N,) int;
     gap = 0: the overlapping ones."""
-    tree = cKDTree(np.mod(positions, box_length), boxsize=box_length)
-    pairs = tree.query_pairs(2.0 * (1.0 + gap) * float(radii.max()), output_type="ndarray")
-    counts = np.zeros(len(radii), dtype=int)
-    if len(pairs):
-        d = positions[pairs[:, 0]] - positions[pairs[:, 1]]
-        d -= box_length * np.rint(d / box_length)
-        reach = (1.0 + gap) * (radii[pairs[:, 0]] + radii[pairs[:, 1]])
-        touching = pairs[np.hypot(d[:, 0], d[:, 1]) < reach]
-        np.add.at(counts, touching.ravel(), 1)
-    return counts
+    pairs = PeriodicCell.square(box_length).overlapping_pairs(positions, radii, gap)
+    return np.bincount(pairs.ravel(), minlength=len(radii))
 
 
 def shell_structure_factor(positions: np.ndarray, box_length: float, n_shell: int,

@@ -29,7 +29,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
+
+from .cell import PeriodicCell
 
 
 @dataclass(frozen=True)
@@ -90,29 +91,6 @@ class Contacts:
         return n, t
 
 
-def minimum_image(d: np.ndarray, box: tuple[float, float]) -> np.ndarray:
-    """Map separations (..., 2) into [-L/2, L/2) of a periodic box."""
-    lengths = np.asarray(box, dtype=float)
-    return d - lengths * np.round(d / lengths)
-
-
-def find_overlapping_pairs(positions: np.ndarray, radii: np.ndarray, box: tuple[float, float]) -> np.ndarray:
-    """Pairs (i, j), i < j, with |r_ij| < R_i + R_j in a periodic box, as an (nc, 2) array."""
-    lengths = np.asarray(box, dtype=float)
-    wrapped = np.mod(positions, lengths)
-    wrapped[wrapped >= lengths] = 0.0  # np.mod can round up to L
-    tree = cKDTree(wrapped, boxsize=lengths)
-    candidates = tree.query_pairs(2.0 * float(radii.max()), output_type="ndarray")
-    if candidates.size == 0:
-        return np.zeros((0, 2), dtype=np.int64)
-    i, j = candidates[:, 0], candidates[:, 1]
-    d = minimum_image(positions[i] - positions[j], box)
-    touching = np.einsum("ij,ij->i", d, d) < (radii[i] + radii[j]) ** 2
-    pairs = np.sort(candidates[touching], axis=1)
-    order = np.lexsort((pairs[:, 1], pairs[:, 0]))
-    return pairs[order].astype(np.int64)
-
-
 def evaluate_contacts(
     pairs: np.ndarray,
     positions: np.ndarray,
@@ -132,7 +110,7 @@ def evaluate_contacts(
     those of the current state (as LAMMPS computes them at the set-up of a run).
     """
     i, j = pairs[:, 0], pairs[:, 1]
-    branch = minimum_image(positions[i] - positions[j], box)
+    branch = PeriodicCell(box).minimum_image(positions[i] - positions[j])
     r = np.hypot(branch[:, 0], branch[:, 1])
     n = branch / r[:, None]
     t = np.stack([-n[:, 1], n[:, 0]], axis=1)

@@ -10,7 +10,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import lammps_system as system
-from .contact_law import Contacts, LawParameters, evaluate_contacts, find_overlapping_pairs
+from .cell import PeriodicCell
+from .contact_law import Contacts, LawParameters, evaluate_contacts
 from .state import DiskState
 
 
@@ -32,7 +33,7 @@ def measure_static_packing(lmp, law: LawParameters) -> StaticPacking:
     system.stop_motion(lmp)
     state = system.read_state(lmp)
     net_force, net_torque = system.read_forces(lmp)
-    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    pairs = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
                                  state.box, state.pair_tangential_displacement(pairs), law)
     area = state.box[0] * state.box[1]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .cell import PeriodicCell
 from .state import DiskState
 
 MAX_TRIES_PER_DISK = 10000
@@ -38,6 +39,7 @@ def random_start(n_particles: int, radius_small: float, radius_large: float, pac
     cell_size = side / ncell
     cells: dict[tuple[int, int], list[int]] = {}
     positions = np.zeros((n_particles, 2))
+    cell = PeriodicCell.square(side)
     for k in rng.permutation(n_particles):  # random order mixes the two sizes
         for _ in range(MAX_TRIES_PER_DISK):
             trial = rng.uniform(0.0, side, size=2)
@@ -45,8 +47,7 @@ def random_start(n_particles: int, radius_small: float, radius_large: float, pac
             neighbours = [m for dx in (-1, 0, 1) for dy in (-1, 0, 1)
                           for m in cells.get(((cx + dx) % ncell, (cy + dy) % ncell), ())]
             if neighbours:
-                d = positions[neighbours] - trial
-                d -= side * np.round(d / side)
+                d = cell.minimum_image(positions[neighbours] - trial)
                 if np.any(np.hypot(d[:, 0], d[:, 1]) <= radii[neighbours] + radii[k]):
                     continue
             positions[k] = trial
@@ -61,8 +62,6 @@ def random_start(n_particles: int, radius_small: float, radius_large: float, pac
 def validate_start(state: DiskState) -> None:
     """Refuse a start that the protocol cannot begin from, naming the problem: positions
     outside the cell [0, L_x) x [0, L_y), non-positive radii, or overlapping disks."""
-    from .contact_law import find_overlapping_pairs, minimum_image
-
     lengths = np.asarray(state.box, dtype=float)
     if not np.all(np.isfinite(state.positions)):
         raise ValueError("start state: positions contain NaN or infinity")
@@ -76,10 +75,10 @@ def validate_start(state: DiskState) -> None:
         x, y = (float(v) for v in state.positions[k])
         raise ValueError(f"start state: particle {k} at ({x}, {y}) is outside the cell "
                          f"[0, {lengths[0]}) x [0, {lengths[1]}) ({outside.size} particles outside)")
-    pairs = find_overlapping_pairs(state.positions, state.radii, state.box)
+    pairs = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
     if len(pairs):
         i, j = (int(v) for v in pairs[0])
-        d = minimum_image(state.positions[i] - state.positions[j], state.box)
+        d = PeriodicCell(state.box).minimum_image(state.positions[i] - state.positions[j])
         overlap = state.radii[i] + state.radii[j] - float(np.hypot(*d))
         raise ValueError(f"start state: particles {i} and {j} overlap by {overlap:.3g} "
                          f"({len(pairs)} overlapping pairs); the protocol starts from a dilute state without overlaps")
