@@ -109,9 +109,10 @@ switch_pressure: 1.0        # [force/length] friction_switch: mu is restored at 
                             # jamming to the target
 
 # --- structure along the compression (issue 11: where do the correlations form?) ---
-structure_packing_fractions: [0.45, 0.60, 0.70]  # the disk centres are saved at the first kept
-                            # relaxed state at or above each of these packing fractions (the
-                            # packing file's `structure` dimension): the dilute phase in which
-                            # the paper (Sec. IV.D) says the anomaly forms, well below
-                            # phi_J ~ 0.78-0.84.  A fraction at or below the start is the start;
-                            # [] saves none
+structure_packing_fractions: [0.45, 0.60, 0.70, 0.76]  # the disk centres are saved at the first
+                            # kept relaxed state at or above each of these packing fractions (the
+                            # packing file's `structure` dimension): the dilute phase in which the
+                            # paper (Sec. IV.D) says the anomaly forms, up to just below the
+                            # frictional phi_J ~ 0.78-0.80 (frictionless: 0.84).  A fraction at or
+                            # below the start is the start; [] saves none.  A change reruns every
+                            # packing (it is a packing parameter), though the dynamics do not change

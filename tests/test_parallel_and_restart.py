@@ -104,7 +104,8 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
     uninterrupted[uninterrupted.index(str(ckpt))] = str(tmp_path / "ckpt_straight")
     subprocess.run([str(part) for part in uninterrupted], check=True, capture_output=True, timeout=300)
     reference = read_packing(straight)
-    for name in ("position", "force", "tangential_displacement", "net_force"):
+    for name in ("position", "force", "tangential_displacement", "net_force", "structure_position",
+                 "structure_packing_fraction"):
         assert np.array_equal(ds[name].values, reference[name].values), name
 
 

@@ -74,3 +74,61 @@ def test_contact_numbers_match_brute_force_with_minimum_image():
 def test_a_cell_that_is_not_square_is_refused():
     with pytest.raises(ValueError, match="not square"):
         square_side((10.0, 10.5), "packing.nc")
+
+
+def synthetic_packing(seed: int, saved: list[tuple[float, float]], n: int = 40, side: float = 9.0):
+    """A packing dataset with the layout analysis.structure reads: random centres for the
+    final state and for each saved (target, pressure) state."""
+    import xarray as xr
+
+    from engine.packing_io import structure_variables
+    from engine.state import StructureSnapshot
+
+    rng = np.random.default_rng(seed)
+    radii = rng.choice([0.35, 0.49], n)
+    area = np.pi * np.sum(radii**2)
+    states = []
+    for target, pressure in saved:
+        length = np.sqrt(area / target)
+        states.append(StructureSnapshot(target, target, pressure, 0.0, 0.1, (length, length),
+                                        rng.uniform(0, length, (n, 2))))
+    data = {"position": (("particle", "xy"), rng.uniform(0, side, (n, 2))), "radius": (("particle",), radii)}
+    data |= structure_variables(states)
+    attrs = {"box_length_x": side, "box_length_y": side, "packing_fraction": area / side**2, "pressure": 10.0,
+             "seed": seed, "mu": 1.0, "model": "A", "protocol": "standard", "n_particles": n,
+             "engine_jamming_pressure": 1e-3}
+    return xr.Dataset(data, attrs=attrs)
+
+
+def test_a_state_some_packings_never_reached_is_nan_and_not_called_dilute():
+    """Seed 2 jammed before 0.76 (no row): its entries are NaN, and the last state every
+    packing reached unjammed is 0.70; a state reached jammed (P > jamming_pressure) by
+    one packing is not dilute either."""
+    from analysis.structure import JAMMED, last_dilute_state, structure_dataset
+
+    first = synthetic_packing(1, [(0.60, 0.0), (0.70, 0.0), (0.76, 0.0)])
+    second = synthetic_packing(2, [(0.60, 0.0), (0.70, 0.0)])
+    ds = structure_dataset([("a.nc", first), ("b.nc", second)], n_shell=3, gap=0.1)
+    assert list(ds["state"].values) == ["phi>=0.6", "phi>=0.7", "phi>=0.76", JAMMED]
+    assert np.all(np.isnan(ds["S_density"].values[1, 2])) and np.all(np.isfinite(ds["S_density"].values[0, 2]))
+    assert last_dilute_state(ds) == 1
+    jammed_early = synthetic_packing(3, [(0.60, 0.0), (0.70, 0.5)])
+    ds = structure_dataset([("a.nc", first), ("c.nc", jammed_early)], n_shell=3, gap=0.1)
+    assert last_dilute_state(ds) == 0
+
+
+def test_the_structure_row_pairs_seeds_at_the_same_packing_fraction(tmp_path):
+    from analysis.structure import structure_dataset
+    from analysis.summary import structure_verdict
+
+    saved = [(0.60, 0.0), (0.70, 0.0)]
+    a = structure_dataset([(f"a{s}", synthetic_packing(s, saved)) for s in range(1, 8)], n_shell=3, gap=0.1)
+    b = structure_dataset([(f"b{s}", synthetic_packing(s + 100, saved)) for s in range(1, 8)], n_shell=3, gap=0.1)
+    b = b.assign_coords(seed=a["seed"].values)  # the same seeds, other configurations
+    a.to_netcdf(tmp_path / "a.nc")
+    b.to_netcdf(tmp_path / "b.nc")
+    verdict = structure_verdict(tmp_path / "a.nc", tmp_path / "b.nc", (1, 3), 0.95, 200)
+    assert "7 seed pairs" in verdict.statistic and "φ = 0.700" in verdict.claim
+    b["packing_fraction"][0, 1] = 0.71  # one pair compressed differently: left out
+    b.to_netcdf(tmp_path / "b2.nc")
+    assert "6 seed pairs" in structure_verdict(tmp_path / "a.nc", tmp_path / "b2.nc", (1, 3), 0.95, 200).statistic

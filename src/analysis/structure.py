@@ -14,13 +14,15 @@ with z_j the number of near contacts of disk j: disks i whose gap |r_ij| - R_i -
 overlaps (P = 0), so its contact network is empty; the near contacts are the network it
 is about to form (gap 0 counts only the overlaps, the contacts of a jammed packing).  Both are averaged over the shells
 round(|n|) = 1 .. n_shell of the stress spectra (``analysis.correlations.shell_index``).
-An ideal gas has S = 1 at every k; a hyperuniform state S -> 0 as k -> 0; excess
-long-wavelength density fluctuations show as a low-k S above that of the frictionless
-ensemble at the same packing fraction.
+An ideal gas has S = 1 at every k.  S of the disk centres compares conditions at the
+same packing fraction (excess long-wavelength density fluctuations: a larger low-k S);
+it is not the hyperuniformity measure of a bidisperse packing (that is the spectral
+density of the volume fraction, Zachary, Jiao & Torquato, PRL 106, 178001 (2011)).
 
 ``python -m analysis.structure packings... --out F.nc --n-shell M --gap G`` writes one file per
 condition and size, dimensions (seed, state, shell): the saved states in order, then
-``jammed`` (the final packing).
+``jammed`` (the final packing).  A state that some packings never reached (a requested
+fraction above their jamming point) is NaN in theirs.
 """
 
 from __future__ import annotations
@@ -93,15 +95,19 @@ def low_k_mean(values: np.ndarray, first: int, last: int) -> np.ndarray:
 
 
 def last_dilute_state(ds: xr.Dataset) -> int | None:
-    """Index of the last saved state before the jammed packing (None if none was saved)."""
-    dilute = [i for i, state in enumerate(ds["state"].values) if state != JAMMED]
+    """Index of the last saved state that every packing reached unjammed (P at most the
+    jamming pressure): the dilute phase before jamming; None if there is none."""
+    pressure = ds["pressure"].values  # (seed, state); NaN where not reached
+    dilute = [i for i, state in enumerate(ds["state"].values)
+              if state != JAMMED and np.all(pressure[:, i] <= ds.attrs["jamming_pressure"])]
     return dilute[-1] if dilute else None
 
 
-def low_k_log_by_seed(ds: xr.Dataset, state: int, first: int, last: int) -> dict[int, float]:
-    """{seed: ln of the mean S(k) over shells first..last} at one saved state."""
+def low_k_log_by_seed(ds: xr.Dataset, state: int, first: int, last: int) -> dict[int, tuple[float, float]]:
+    """{seed: (ln of the mean S(k) over shells first..last, phi)} at one saved state."""
     values = low_k_mean(ds["S_density"].values[:, state, :], first, last)
-    return {int(seed): float(np.log(v)) for seed, v in zip(ds["seed"].values, values, strict=True)}
+    phi = ds["packing_fraction"].values[:, state]
+    return {int(seed): (float(np.log(v)), float(f)) for seed, v, f in zip(ds["seed"].values, values, phi, strict=True)}
 
 
 def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap: float) -> xr.Dataset:
@@ -111,18 +117,25 @@ def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap:
         raise ValueError(f"n_shell = {n_shell} must be >= 1")
     if gap < 0:
         raise ValueError(f"gap = {gap} must be >= 0")
-    rows, labels = [], None
-    for where, ds in packings:
-        states = packing_states(ds, where)
-        these = [s[0] for s in states]
-        if labels is None:
-            labels, targets = these, [s[1] for s in states]
-        elif these != labels:
-            raise ValueError(f"{where}: saved states {these} differ from the others' {labels}")
+    per_packing = [(where, ds, {state[0]: state for state in packing_states(ds, where)}) for where, ds in packings]
+    targets = sorted({s[1] for _, _, states in per_packing for s in states.values() if s[0] != JAMMED})
+    labels = [f"phi>={t:g}" for t in targets] + [JAMMED]
+    empty = {"S_density": np.full(n_shell, np.nan), "S_neighbours": np.full(n_shell, np.nan),
+             "mean_neighbours": np.nan, "touching_fraction": np.nan, "packing_fraction": np.nan, "pressure": np.nan,
+             "box_length": np.nan}
+    rows = []
+    for _, ds, states in per_packing:
         radii = ds["radius"].values
-        rows.append([state_structure(positions, radii, length, n_shell, gap) | {"packing_fraction": phi, "pressure": p,
-                                                                            "box_length": length}
-                     for _, _, phi, p, length, positions in states])
+        row = []
+        for label in labels:
+            if label not in states:
+                row.append(empty)
+                continue
+            _, _, phi, p, length, positions = states[label]
+            row.append(state_structure(positions, radii, length, n_shell, gap)
+                       | {"packing_fraction": phi, "pressure": p, "box_length": length})
+        rows.append(row)
+    targets = targets + [float("nan")]
     first = packings[0][1]
     dims3, dims2 = ("seed", "state", "shell"), ("seed", "state")
 
@@ -154,6 +167,7 @@ def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap:
                                      "analysis.structure", f"{len(packings)} packings")
     attrs |= {name: first.attrs[name] for name in ("mu", "model", "protocol", "n_particles")}
     attrs["near_contact_gap"] = float(gap)
+    attrs["jamming_pressure"] = float(first.attrs["engine_jamming_pressure"])
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 

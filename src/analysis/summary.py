@@ -95,15 +95,25 @@ def switch_contrast(switch: xr.Dataset, standard: xr.Dataset, confidence: float,
 
 def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, int], confidence: float,
                       resamples: int) -> Verdict | None:
-    """The beyond-the-paper claim (analysis.structure): seed-paired low-k S(k) of mu = 1
-    over mu = 0 at the last saved state before jamming; None if no state was saved."""
+    """The beyond-the-paper row (analysis.structure): seed-paired low-k S(k) of mu = 1
+    over mu = 0 at the last saved state both ensembles reached unjammed, over the pairs
+    at the same packing fraction (before jamming both are compressed alike); None if
+    there is no such state."""
     a, b = xr.load_dataset(frictional, engine="netcdf4"), xr.load_dataset(frictionless, engine="netcdf4")
-    state = last_dilute_state(a)
-    if state is None or list(a["state"].values) != list(b["state"].values):
+    if list(a["state"].values) != list(b["state"].values):
         return None
-    log_ratio = paired_mean_difference(low_k_log_by_seed(a, state, *shells), low_k_log_by_seed(b, state, *shells),
+    candidates = [i for i in (last_dilute_state(a), last_dilute_state(b)) if i is not None]
+    if len(candidates) < 2:
+        return None
+    state = min(candidates)
+    first, second = low_k_log_by_seed(a, state, *shells), low_k_log_by_seed(b, state, *shells)
+    same = {seed for seed in set(first) & set(second)
+            if abs(first[seed][1] - second[seed][1]) <= 1e-9 * first[seed][1]}
+    if len(same) < 2:
+        return None
+    log_ratio = paired_mean_difference({s: first[s][0] for s in same}, {s: second[s][0] for s in same},
                                        confidence, resamples)
-    phi = float(np.mean([a["packing_fraction"].values[:, state].mean(), b["packing_fraction"].values[:, state].mean()]))
+    phi = float(np.mean([first[s][1] for s in same]))
     return dilute_density_excess(log_ratio, phi, shells)
 
 
@@ -117,6 +127,11 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
         table = list(csv.DictReader(handle))
     pct = f"{100 * confidence:.0f}%"
     lines = ["", f"## Packing statistics (N = {n_particles}, means with {pct} intervals over packings)", "",
+             "φ_J is φ of the first jammed relaxed state kept: it lies on the grid of compression stages "
+             "(Δφ ≈ 0.008 near φ = 0.8 with stages of 5·10⁻³ strain), so it is an upper bound on the jamming "
+             "point, to that resolution. Rattlers: removed iteratively, fewer than 3 contacts for μ = 0 and "
+             "fewer than 2 with friction. Sliding: |F_t| ≥ (1 − 10⁻⁶) μ|F_n| (model B approaches the limit "
+             "smoothly, so it counts the contacts within ~10⁻³ of it in Δt/t*).", "",
              "| condition | packings | " + " | ".join(label for _, label in STATISTICS) + " |",
              "|---|---|" + "---|" * len(STATISTICS)]
     for role_name, condition in roles.items():
@@ -182,8 +197,11 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                                resamples) if structures else None
     if beyond is not None:
         lines += ["", "## Beyond the paper: where do the correlations form? (analysis.structure)", "",
-                  "The friction switch's dilute phase is the frictionless one (μ = 0 until jamming, same seeds), "
-                  "so μ = 1 against μ = 0 is also standard against switch.", "",
+                  "A hypothesis, not a claim of the paper: its Sec. IV.D says the anomalous stress correlations "
+                  "build up while the dilute system is compressed; this row asks whether friction also leaves "
+                  "excess long-wavelength density fluctuations there. The friction switch's dilute phase is the "
+                  "frictionless one (μ = 0 until jamming, same seeds), so μ = 1 against μ = 0 is also standard "
+                  "against switch. A verdict here does not decide Sec. IV.D.", "",
                   "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|",
                   f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
     if packings_csv is not None:

@@ -143,11 +143,16 @@ def paired_mean_difference(first: dict[int, float], second: dict[int, float], co
 
 def dilute_density_excess(log_ratio: tuple[float, float, float, int], packing_fraction: float,
                           shells: tuple[int, int]) -> Verdict:
-    """Beyond the paper (Sec. IV.D, issue 11): before jamming, friction builds excess
-    long-wavelength density fluctuations, ln S_low(mu = 1) - ln S_low(mu = 0) > 0, seed-paired."""
+    """Beyond the paper (a mechanism for Sec. IV.D's claim that the anomaly forms before
+    jamming; issue 11): friction builds excess long-wavelength density fluctuations,
+    ln S_low(mu = 1) - ln S_low(mu = 0) > 0, seed-paired at equal packing fraction.  Both
+    members of a pair start from the same random state, so the test asks what friction
+    changed along the compression; a null result does not contradict Sec. IV.D, whose
+    claim concerns the stress, not the density."""
     value, low, high, pairs = log_ratio
-    claim = (f"excess long-wavelength density fluctuations form before jamming with friction: S(k) at shells "
-             f"{shells[0]}–{shells[1]}, μ = 1 A over μ = 0, at φ ≈ {packing_fraction:.2f} (Sec. IV.D)")
+    claim = (f"hypothesis (a mechanism for Sec. IV.D, not a claim of the paper): friction builds excess "
+             f"long-wavelength density fluctuations before jamming; S(k) at shells {shells[0]}–{shells[1]}, "
+             f"μ = 1 A over μ = 0, at φ = {packing_fraction:.3f}, the last saved state both reach unjammed")
     statistic = (f"S ratio = {np.exp(value):.2f} [{np.exp(low):.2f}, {np.exp(high):.2f}] "
                  f"({pairs} seed pairs, same start states)")
     test = (f"ratio interval above 1: supported; below {1 + SMALLEST_EXCESS:g}: contradicted "

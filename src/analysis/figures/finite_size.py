@@ -1,6 +1,7 @@
 """The exponents against system size (issue 10): nu_block, eta_grid and the torque alpha
 of every condition, with their intervals, against 1/sqrt(N) (proportional to 1/L), and a
-weighted linear trend in 1/sqrt(N) extrapolated to the infinite cell."""
+weighted linear trend in 1/sqrt(N), extrapolated to the infinite cell where there are at
+least three sizes (two leave the line no residual to judge it by)."""
 
 from __future__ import annotations
 
@@ -36,25 +37,33 @@ def _rows(path: Path) -> dict[str, list[dict]]:
 
 def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     """``inputs["exponents"]``: exponents.csv (one row per condition and size).  Intervals
-    are the ensembles' bootstrap intervals; the trend line weighs each size by the inverse
-    square of its interval's half-width (a rough standard error), and its intercept at
-    1/sqrt(N) = 0 is given with that weighting's standard error."""
+    are the ensembles' bootstrap intervals; with three sizes or more the trend line weighs
+    each size by the inverse square of its interval's half-width (a rough standard error),
+    and its intercept at 1/sqrt(N) = 0 is given with that weighting's standard error; two
+    sizes are only joined."""
     conditions = _rows(inputs["exponents"])
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
     sizes = sorted({int(r["n_particles"]) for rows in conditions.values() for r in rows})
     for ax, (name, label, references) in zip(axes, PANELS, strict=True):
         for (condition, rows), color in zip(conditions.items(), ("C0", "C1", "C2", "C3", "C4", "C5"), strict=False):
+            rows = [r for r in rows if all(r.get(f"{name}{end}") not in (None, "") for end in ("", "_low", "_high"))]
+            if not rows:
+                continue
             n = np.array([int(r["n_particles"]) for r in rows])
             value = np.array([float(r[name]) for r in rows])
             low, high = (np.array([float(r[f"{name}_{end}"]) for r in rows]) for end in ("low", "high"))
             x = n ** -0.5
-            ax.errorbar(x, value, yerr=[value - low, high - value], fmt="o", color=color, ms=4, capsize=2,
-                        label=condition)
+            # a percentile interval may exclude its own estimate: bars from the estimate, clipped at 0
+            bars = [np.clip(value - low, 0, None), np.clip(high - value, 0, None)]
+            ax.errorbar(x, value, yerr=bars, fmt="o", color=color, ms=4, capsize=2, label=condition)
             half = np.maximum((high - low) / 2, 1e-6)
-            if len(n) >= 2 and np.all(np.isfinite(value)):
-                a, b, error = weighted_trend(x, value, half)
+            finite = np.isfinite(value) & np.isfinite(half)
+            if finite.sum() >= 3:
+                a, b, error = weighted_trend(x[finite], value[finite], half[finite])
                 line = np.array([0.0, x.max()])
                 ax.plot(line, a + b * line, "--", color=color, lw=0.8, label=f"  trend → {a:.2f} ± {error:.2f}")
+            elif finite.sum() == 2:
+                ax.plot(x[finite], value[finite], "--", color=color, lw=0.8)
         for reference in references:
             ax.axhline(reference, color="0.6", lw=0.6, ls=":")
         ax.set_xlim(left=-0.002)

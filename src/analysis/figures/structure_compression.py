@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from itertools import cycle
 from pathlib import Path
 
 import numpy as np
@@ -12,8 +13,9 @@ from .common import log_axes, open_dataset, plt, save_figure
 
 def _mean_and_error(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Mean over seeds (axis 0) and its standard error."""
-    n = values.shape[0]
-    return values.mean(axis=0), values.std(axis=0, ddof=1) / np.sqrt(n) if n > 1 else np.zeros(values.shape[1:])
+    n = np.sum(np.isfinite(values), axis=0)
+    error = np.nanstd(values, axis=0, ddof=1) / np.sqrt(np.maximum(n, 1)) if values.shape[0] > 1 else 0 * values[0]
+    return np.nanmean(values, axis=0), error
 
 
 def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
@@ -24,17 +26,20 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     lo, hi = params["low_shells"]
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
     styles = (("C0", "o", "-"), ("C1", "s", "--"), ("C2", "^", ":"), ("C3", "v", "-."), ("C4", "D", "-"))
-    for (label, path), (color, marker, line) in zip(inputs.items(), styles, strict=False):
+    line_at = None
+    for (label, path), (color, marker, line) in zip(inputs.items(), cycle(styles)):
         ds = open_dataset(path)
         tag = f"{label} (μ = {ds.attrs['mu']:g}, {ds.attrs['protocol']})"
-        low = low_k_mean(ds["S_density"].values, lo, hi)  # (seed, state)
+        low = low_k_mean(ds["S_density"].values, lo, hi)  # (seed, state); NaN where not reached
         mean, error = _mean_and_error(low)
-        phi = ds["packing_fraction"].values.mean(axis=0)
+        phi = np.nanmean(ds["packing_fraction"].values, axis=0)
         a.errorbar(phi, mean, yerr=error, marker=marker, ls=line, color=color, ms=3, capsize=2, label=tag)
         last = last_dilute_state(ds)
         if last is None:
             continue
-        k = 2 * np.pi * ds["shell"].values / ds["box_length"].values[:, last].mean()
+        length = ds["box_length"].values[:, last].mean()
+        k = 2 * np.pi * ds["shell"].values / length
+        line_at = 2 * np.pi * hi / length  # the nu window's last shell in this state's cell
         for ax, name in ((b, "S_density"), (c, "S_neighbours")):
             m, e = _mean_and_error(ds[name].values[:, last, :])
             ax.errorbar(k, m, yerr=e, marker=marker, ls=line, color=color, ms=2.5, lw=0.8, capsize=1.5,
@@ -51,7 +56,8 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
         ax.set_xlabel(r"$k$ [1/length]")
         ax.set_ylabel(ylabel)
         ax.set_title(title, fontsize=9)
-        ax.axvline(2 * np.pi * hi / ds["box_length"].values[:, -1].mean(), color="0.7", lw=0.6, ls=":")
+        if line_at is not None:
+            ax.axvline(line_at, color="0.7", lw=0.6, ls=":")
     a.legend(fontsize=6)
     b.legend(fontsize=6)
     save_figure(fig, stem)
