@@ -1,13 +1,15 @@
 # The committed reference study (issue 11): the four conditions at N = 1024 and 2048,
 # 16 packings each, with the paper's protocol as config/engine.yaml sets it (compression
 # only from the dilute phi = 0.30 at the paper's rate 5e-4 per unit time, stages of 5e-3,
-# adaptive relaxations and timestep), run on this project's 2-core machine and committed
-# under results/reference/ (packings, ensembles, structure files, tables, figures).
+# adaptive relaxations and timestep), to be run on this project's 2-core machine and its
+# packings, ensembles, structure files, tables and figures committed under
+# results/reference/ as they complete.  Once they are,
 #     ./study.sh --configfile config/reference.yaml
 # redraws every figure and table from the committed packings (spectra are recomputed; no
-# packing job runs).  Why these sizes: the cost per packing measured at the paper's rate
-# (README, "Reference study") allows N = 2048 with 16 samples of the four conditions in
-# about 10 hours of this machine; N = 16000 takes over an hour per packing on 2 cores.
+# packing job runs).  The sizes and the schedule are provisional: README, "The reference
+# study", gives the costs measured so far (one N = 1024 packing at the paper's rate:
+# ~1100 s on one core; N = 16000: over an hour on 2 ranks) and the rate-convergence
+# benchmark that decides them.
 engine: {}                      # config/engine.yaml alone: the paper's schedule
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
