@@ -50,6 +50,7 @@ import xarray as xr
 from engine.atomic import netcdf_global_attributes
 from engine.packing_io import write_atomically
 
+from .cli import run_reporting_bad_input
 from .correlations import block_average, correlation_matrices
 from .fits import Exponent, bootstrap_exponent, grid_model_exponent, log_slope, percentile_interval
 from .spectrum import COMPONENTS
@@ -227,7 +228,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--confidence", type=float, default=0.95)
     parser.add_argument("--resamples", type=int, default=1000)
     args = parser.parse_args(argv)
-    try:
+
+    def step() -> None:
         spectra = []
         for path in args.spectra:
             with xr.open_dataset(path, engine="netcdf4") as ds:
@@ -258,10 +260,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"wrote {args.out}: {a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "
               f"eta = {a['eta']:.3f} [{a['eta_low']:.3f}, {a['eta_high']:.3f}], "
               f"torque alpha = {a['torque_alpha']:.3f}")
-    except (ValueError, OSError) as error:  # bad input: one line; anything else keeps its traceback
-        print(f"error: {error}", file=sys.stderr)
-        return 1
-    return 0
+
+    return run_reporting_bad_input(step)
 
 
 if __name__ == "__main__":

@@ -27,6 +27,7 @@ from engine.atomic import netcdf_global_attributes
 from engine.packing_io import write_atomically
 
 from .balance import balance_residuals
+from .cli import run_reporting_bad_input
 from .network import network_from_dataset
 from .spectrum import COMPONENTS, Spectrum, hardy_spectrum_direct, hardy_spectrum_nufft
 
@@ -110,16 +111,15 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--n-max {args.n_max}: must be at least 1")
     if not 0 < args.tolerance < 1:
         parser.error(f"--tolerance {args.tolerance}: must lie in (0, 1)")
-    try:
+
+    def step() -> None:
         start = time.perf_counter()
         ds = make_spectrum_file(args.packing, args.out, args.n_max, args.tolerance, args.method)
         print(f"wrote {args.out}: n_max = {args.n_max}, divergence residual {ds.attrs['divergence_residual']:.2g}, "
               f"radial residuals {ds.attrs['radial_12_residual']:.2g} {ds.attrs['radial_34_residual']:.2g}, "
               f"{time.perf_counter() - start:.2f} s")
-    except (ValueError, OSError) as error:  # bad input: one line; anything else keeps its traceback
-        print(f"error: {error}", file=sys.stderr)
-        return 1
-    return 0
+
+    return run_reporting_bad_input(step)
 
 
 if __name__ == "__main__":

@@ -38,6 +38,7 @@ from engine.atomic import netcdf_global_attributes
 from engine.cell import PeriodicCell
 from engine.packing_io import read_packing, read_structure, write_atomically
 
+from .cli import run_reporting_bad_input
 from .correlations import shell_index
 
 JAMMED = "jammed"  # the label of the final packing among the states
@@ -179,15 +180,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--gap", type=float, required=True,
                         help="near contact: |r_ij| - R_i - R_j below gap (R_i + R_j)")
     args = parser.parse_args(argv)
-    try:
+
+    def step() -> None:
         result = structure_dataset([(str(path), read_packing(path)) for path in args.packings], args.n_shell,
                                    args.gap)
         write_atomically(result, args.out)
         print(f"wrote {args.out}: {result.sizes['seed']} packings, states {list(result['state'].values)}")
-    except (ValueError, OSError, KeyError) as error:  # bad input: one line
-        print(f"error: {error}", file=sys.stderr)
-        return 1
-    return 0
+
+    return run_reporting_bad_input(step)
 
 
 if __name__ == "__main__":
