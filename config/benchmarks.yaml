@@ -35,7 +35,9 @@ schedule:
 # and mu = 0, and the added damping at two values, at N = 1024 where the lowest shells
 # reach wavelengths of ~27 diameters: cost, phi_J, phi, z, sliding fraction, low-k
 # C_ring_11.  The fastest rate indistinguishable from the paper's is the schedule of a
-# reference study.  Long: ~3 h on 2 cores (./study.sh results/benchmarks/rate.csv).
+# reference study.  Long: ~6 h on 2 cores (measured, one core per packing: ~1100 s at the
+# paper's rate, 250-450 s at 3-100x, 70-110 s for mu = 0 at 10-100x); it resumes per packing
+# (./study.sh results/benchmarks/rate.csv).
 rate:
   size: 1024
   seeds: 8

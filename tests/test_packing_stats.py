@@ -49,3 +49,27 @@ def test_weighted_trend_recovers_a_line_and_weighs_by_the_errors():
     y[-1] += 10.0
     a, _, _ = weighted_trend(x, y, np.array([0.1, 0.1, 0.1, 1e4]))
     assert a == pytest.approx(1.0, abs=1e-6)
+
+
+def test_finite_size_figure_draws_intervals_that_exclude_their_estimate(tmp_path):
+    """A percentile interval may exclude its estimate and a cell may be empty: the figure
+    is still drawn (bars clipped at 0, the empty row left out), with a trend for 3 sizes."""
+    import csv
+
+    from analysis.figures import draw
+
+    names = ("nu_block", "eta_grid", "torque_alpha")
+    rows = []
+    for n, nu in ((1024, 0.5), (2048, 0.7), (4096, 0.8)):
+        row = {"condition": "frictional_A", "n_particles": n}
+        for name in names:
+            row |= {name: nu, f"{name}_low": nu + 0.05, f"{name}_high": nu + 0.3}  # excludes the estimate
+        rows.append(row)
+    rows.append({"condition": "frictionless", "n_particles": 1024, **{name: "" for name in names}})
+    path = tmp_path / "exponents.csv"
+    with open(path, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=sorted({k for r in rows for k in r}))
+        writer.writeheader()
+        writer.writerows(rows)
+    draw("finite_size", {"exponents": path}, {}, tmp_path / "finite_size")
+    assert (tmp_path / "finite_size.pdf").stat().st_size > 0 and (tmp_path / "finite_size.png").stat().st_size > 0
