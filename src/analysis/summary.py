@@ -142,6 +142,8 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
         for column, _ in STATISTICS:
             values = np.array([float(r[column]) for r in rows if r[column] not in ("", "nan")])
             mean, low, high = mean_interval(values, confidence)
+            if column.endswith("fraction"):  # a fraction's interval stays within [0, 1]
+                low, high = max(low, 0.0), min(high, 1.0)
             digits = 4 if "packing_fraction" in column else 3
             cells.append(f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]")
         lines.append(f"| {condition} ({role_name}) | {len(rows)} | " + " | ".join(cells) + " |")
