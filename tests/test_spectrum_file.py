@@ -77,3 +77,33 @@ def test_a_spectrum_file_records_its_packing(tmp_path):
     assert ds.attrs["source_packing"] == str(tmp_path / "p.nc")
     assert ds.attrs["source_packing_sha256"] == hashlib.sha256((tmp_path / "p.nc").read_bytes()).hexdigest()
     assert ds.attrs["Conventions"] == "CF-1.10" and ds["component"].attrs["long_name"]
+
+
+def test_results_are_written_atomically_with_the_umask_permissions(tmp_path):
+    """Every writer (netCDF, tables, figures) leaves mode 0666 minus the umask (0644 under
+    022, readable by others on shared storage), not mkstemp's 0600, and no temporary file."""
+    import os
+    import stat
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from analysis.outputs import save_figure, write_csv, write_text
+    from engine.packing_io import write_atomically
+
+    old = os.umask(0o022)
+    try:
+        write_atomically(xr.Dataset({"a": ("x", np.arange(3.0))}), tmp_path / "f.nc")
+        write_csv([{"a": 1}], ["a"], tmp_path / "t.csv")
+        write_text(["x"], tmp_path / "t.md")
+        save_figure(plt.figure(), tmp_path / "fig")
+        os.umask(0o077)
+        write_text(["y"], tmp_path / "private.md")
+    finally:
+        os.umask(old)
+    for name in ("f.nc", "t.csv", "t.md", "fig.pdf", "fig.png"):
+        assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o644, name
+    assert stat.S_IMODE((tmp_path / "private.md").stat().st_mode) == 0o600
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".")) == []

@@ -120,6 +120,7 @@ class JammingProtocol:
         self.progress = Progress()
         self.before_stage: tuple[Snapshot, dict] | None = None  # for a rollback
         self._clock = time.perf_counter()
+        self._final_failure = ""  # why the last final relaxation gave no packing (for the log)
         self._disk_area = 0.0
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
@@ -275,13 +276,14 @@ class JammingProtocol:
                 f"wall {elapsed:8.1f} s", self.rank)
 
     def _remaining(self, packing_fraction: float, elapsed: float) -> str:
-        """Progress for long runs: a lower bound on the wall time to phi = 0.84 (frictionless
-        jamming) at the pace so far; the jamming region and the final relaxation add to it."""
+        """Progress for long runs: the wall time the compression to phi = 0.84 (frictionless
+        jamming; frictional packings stop lower) would take at the pace so far.  A guide,
+        not a bound: the jammed phase and the final relaxation cost more per strain."""
         strain_done = self.progress.log_strain
         strain_left = 0.5 * math.log(FRICTIONLESS_JAMMING / packing_fraction) if packing_fraction > 0 else 0.0
         if strain_done <= 0 or strain_left <= 0:
-            return "(eta -) "
-        return f"(eta >= {elapsed * strain_left / strain_done:6.0f} s) "
+            return "(to phi 0.84 at this pace: -) "
+        return f"(to phi 0.84 at this pace: {elapsed * strain_left / strain_done:6.0f} s) "
 
     # ----- the schedule -------------------------------------------------------------
     def _before_switch(self) -> bool:
@@ -451,9 +453,8 @@ class JammingProtocol:
         frictional packing): undo the last stage from above, else compress on from below."""
         reading = self._read()
         if self.verbose:
-            log(f"cycle {self.progress.cycle}: final relaxation did not settle within max_final_relaxation_time "
-                f"or left the target window (P = {reading.pressure:.4g}, monitor residual {reading.residual:.3g}); "
-                "back to compression cycles", self.rank)
+            log(f"cycle {self.progress.cycle}: the final relaxation {self._final_failure}; back to compression "
+                "cycles", self.rank)
         self.progress.last_jammed = False
         if reading.pressure > self._upper_pressure():
             if self.before_stage is None:  # only before any stage was kept: cannot happen above the window
@@ -482,12 +483,18 @@ class JammingProtocol:
             spent += elapsed
             self._record("final", reading, steps)
             if not self._within_target(reading):
+                self._final_failure = (f"left the target window (P = {reading.pressure:.4g}, window "
+                                       f"{p.target_pressure:g} +- {100 * p.pressure_tolerance:g} %)")
                 return None
             self._count_wall_time()
             static = measure_static_packing(self.lmp, self.params.law(self.progress.mu_now))
             if max(static.max_force_residual, static.max_torque_residual) <= tolerance:
                 return self._result(static)
             if spent >= p.max_final_relaxation_time:
+                self._final_failure = (f"did not reach final_force_tolerance = {tolerance:g} within "
+                                       f"max_final_relaxation_time = {p.max_final_relaxation_time:g} (exact residuals: "
+                                       f"force {static.max_force_residual:.3g}, torque {static.max_torque_residual:.3g}; "
+                                       f"P = {reading.pressure:.4g})")
                 return None
             monitor_target *= 0.3
 
