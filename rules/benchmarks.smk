@@ -2,79 +2,13 @@
 # `./study.sh benchmarks` (settings: config/benchmarks.yaml).  Everything lands in
 # results/benchmarks/; results/benchmarks/summary.md gathers the tables.
 
-import yaml
-
-with open(os.path.join(workflow.basedir, config["benchmarks_config"])) as handle:
-    BENCH = yaml.safe_load(handle)
-BENCH_DIR = "results/benchmarks"
+include: "benchmark_points.smk"
 
 
-# the study's engine settings for the benchmark condition (engine.yaml fills the rest)
-BENCH_BASE_ENGINE = workflow_engine(config["engine"] | BENCH["condition"])
-
-
-def paper_engine(overrides):
-    """config/engine.yaml (the paper's protocol) for the benchmark condition, with ``overrides``;
-    nothing of the study's engine section."""
-    return workflow_engine(BENCH["condition"] | overrides)
-
-
-def timestep_point(dt, checked=True):
-    """A fixed timestep dt; the schedule is physical (per unit time), so nothing else changes."""
-    point = {"timestep": dt, "adaptive_timestep": False, "max_timestep": max(dt, BENCH_BASE_ENGINE["max_timestep"])}
-    if not checked:
-        point["steps_per_collision"] = 1e-6
-    return point
-
-
-def sweep_points():
-    """{sweep: {point: (engine overrides, seeds, N)}}; the first point of a sweep is its reference."""
-    seeds, t, size = BENCH["seeds"], BENCH["timestep"], BENCH["size"]
-    sweeps = {
-        "timestep": {f"dt{dt:.1e}": (timestep_point(dt), seeds, size) for dt in sorted(t["values"])},
-        "timestep_unchecked": {f"dt{dt:.1e}": (timestep_point(dt, checked=False), t["unchecked_seeds"], size)
-                               for dt in sorted(t["unchecked_values"])},
-        "schedule": {name: (p.get("engine", {}), p.get("seeds", seeds), size) for name, p in BENCH["schedule"].items()},
-        "tolerance": {f"tol{tol:.0e}": ({"final_force_tolerance": tol}, seeds, size)
-                      for tol in sorted(BENCH["tolerance"]["values"])},
-        "extreme": {name: (engine, BENCH["extreme"]["seeds"], size)
-                    for name, engine in BENCH["extreme"]["points"].items()},
-    }
-    rate = BENCH["rate"]
-    sweeps["rate"] = {name: (paper_engine(point), rate["seeds"], rate["size"]) for name, point in rate["points"].items()}
-    control = BENCH["timestep_control"]
-    for n in control["sizes"]:
-        fixed = {"adaptive_timestep": False, "timestep": control["fixed_timestep"]}
-        sweeps[f"timestep_control_N{n}"] = {
-            "fixed": (control["engine"] | fixed, control["seeds"], n),
-            "adaptive": (control["engine"] | {"adaptive_timestep": True}, control["seeds"], n),
-        }
-    return sweeps
-
-
-SWEEPS = sweep_points()
-SWEEP_X = {  # what each sweep's points stand for on a plot
-    **{sweep: [0, 1] for sweep in SWEEPS if sweep.startswith("timestep_control")},
-    "timestep": sorted(BENCH["timestep"]["values"]),
-    "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
-    "schedule": list(range(len(BENCH["schedule"]))),
-    "rate": list(range(len(BENCH["rate"]["points"]))),
-    "tolerance": sorted(BENCH["tolerance"]["values"]),
-    "extreme": list(range(len(BENCH["extreme"]["points"]))),
-}
-NO_REFERENCE = ("extreme",)  # sweeps whose points are other physics, not approximations
-
-
-def point_engine(wildcards):
-    return json.dumps(BENCH_BASE_ENGINE | SWEEPS[wildcards.sweep][wildcards.point][0], sort_keys=True)
-
-
-def sweep_records(sweep):
-    return [f"{BENCH_DIR}/runs/{sweep}/{point}/seed{seed}.json"
-            for point, (_, seeds, _) in SWEEPS[sweep].items() for seed in range(1, seeds + 1)]
-
-
+# `snakemake benchmarks --lint` notes BENCH_DIR in this rule's shell command; it stays:
+# editing the command would rerun every finished point of every sweep (hours of packings).
 rule bench_run:
+    """One packing of a sweep point, with its spectrum and a JSON record (cost, state, residuals)."""
     output:
         f"{BENCH_DIR}/runs/{{sweep}}/{{point}}/seed{{seed}}.json",
     wildcard_constraints:
@@ -97,6 +31,7 @@ rule bench_run:
 
 
 rule bench_sweep:
+    """A sweep's table and plot: every point against the sweep's reference point."""
     input:
         records=lambda w: sweep_records(w.sweep),
         code="benchmarks/sweep_table.py",
@@ -113,6 +48,8 @@ rule bench_sweep:
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
         compare=lambda w: w.sweep not in NO_REFERENCE,
+    log:
+        f"{BENCH_DIR}/logs/sweeps/{{sweep}}.log",
     conda:
         STUDY_ENV
     script:
@@ -120,6 +57,7 @@ rule bench_sweep:
 
 
 rule bench_paper_scale_packing:
+    """One packing at the paper's scale (N = 16000) on MPI ranks, resumable from its checkpoint."""
     output:
         f"{BENCH_DIR}/paper_scale/N{BENCH['paper_scale']['n']}_seed{BENCH['paper_scale']['seed']}.nc",
     params:
@@ -140,6 +78,7 @@ rule bench_paper_scale_packing:
 
 
 rule bench_paper_scale:
+    """The paper-scale packing's cost against the goal, MD steps by phase, state and residuals."""
     input:
         packing=rules.bench_paper_scale_packing.output,
         code="benchmarks/paper_scale.py",
@@ -148,6 +87,8 @@ rule bench_paper_scale:
     params:
         ranks=BENCH["paper_scale"]["ranks"],
         goal=BENCH["paper_scale"]["goal_seconds"],
+    log:
+        f"{BENCH_DIR}/logs/paper_scale_table.log",
     conda:
         STUDY_ENV
     script:
@@ -155,21 +96,24 @@ rule bench_paper_scale:
 
 
 rule bench_fast_path:
+    """The spectrum's NUFFT path against the direct sum: time and error against tolerance."""
     output:
         table=f"{BENCH_DIR}/spectrum_fast_path.csv",
         figure=multiext(f"{BENCH_DIR}/spectrum_fast_path", ".pdf", ".png"),
     params:
         n=BENCH["fast_path"]["n"],
         n_max=BENCH["fast_path"]["n_max"],
+        out=lambda wildcards, output: os.path.dirname(output.table),
     log:
         f"{BENCH_DIR}/logs/spectrum_fast_path.log",
     conda:
         STUDY_ENV
     shell:
-        "python benchmarks/spectrum_fast_path.py --n {params.n} --n-max {params.n_max} --out {BENCH_DIR} > {log} 2>&1"
+        "python benchmarks/spectrum_fast_path.py --n {params.n} --n-max {params.n_max} --out {params.out} > {log} 2>&1"
 
 
 rule bench_throughput:
+    """The plugin against stock gran/hertz/history: atom-steps per second on 1 and 2 ranks."""
     output:
         serial=f"{BENCH_DIR}/throughput_1rank.csv",
         parallel=f"{BENCH_DIR}/throughput_{BENCH['throughput']['ranks']}ranks.csv",
@@ -188,6 +132,7 @@ rule bench_throughput:
 
 
 rule bench_large_n:
+    """Memory and speed of short runs at large N, and the largest N the machine would hold."""
     output:
         f"{BENCH_DIR}/large_n.csv",
     params:
@@ -203,6 +148,7 @@ rule bench_large_n:
 
 
 rule bench_samples:
+    """Interval widths of nu and eta against the number of samples (the study's own spectra)."""
     input:
         spectra=lambda w: [spectrum_path(role("frictional"), int(w.size), s) for s in SEEDS],
         code="benchmarks/samples_width.py",
@@ -215,6 +161,8 @@ rule bench_samples:
         nu_shells=ANALYSIS["nu_shells"],
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
+    log:
+        f"{BENCH_DIR}/logs/samples_N{{size}}.log",
     conda:
         STUDY_ENV
     script:
@@ -222,6 +170,7 @@ rule bench_samples:
 
 
 rule bench_study_rules:
+    """Where the default study spends its time, by rule (Snakemake's benchmark files)."""
     input:
         rules.all.input,  # the whole default study, with its Snakemake benchmark files
         code="benchmarks/study_rules.py",
@@ -229,13 +178,18 @@ rule bench_study_rules:
         table=f"{BENCH_DIR}/study_rules.csv",
         figure=multiext(f"{BENCH_DIR}/study_rules", ".pdf", ".png"),
     params:
-        rules_dir=f"{BENCH_DIR}/rules",
+        rules_dir=f"{RESULTS}/benchmarks/rules",
         # this study's jobs only (the folder may hold files of earlier configurations)
-        files=[f"{BENCH_DIR}/rules/packing/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
-        + [f"{BENCH_DIR}/rules/spectrum/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
-        + [f"{BENCH_DIR}/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES]
-        + [f"{BENCH_DIR}/rules/tables/{t}.tsv" for t in ("packings_table", "exponents_table", "claims", "provenance")]
-        + [f"{BENCH_DIR}/rules/figures/{f}.tsv" for f in FIGURE_INPUTS],
+        files=[f"{RESULTS}/benchmarks/rules/packing/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES
+               for s in SEEDS]
+        + [f"{RESULTS}/benchmarks/rules/spectrum/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
+        + [f"{RESULTS}/benchmarks/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES]
+        + [f"{RESULTS}/benchmarks/rules/structure/{c}/N{LARGEST}.tsv" for c in CONDITIONS]
+        + [f"{RESULTS}/benchmarks/rules/tables/{t}.tsv" for t in ("packings_table", "exponents_table", "claims",
+                                                                  "provenance")]
+        + [f"{RESULTS}/benchmarks/rules/figures/{f}.tsv" for f in FIGURE_INPUTS],
+    log:
+        f"{BENCH_DIR}/logs/study_rules.log",
     conda:
         STUDY_ENV
     script:
@@ -243,6 +197,7 @@ rule bench_study_rules:
 
 
 rule benchmarks:
+    """Every benchmark, and results/benchmarks/summary.md gathering their tables."""
     input:
         sweeps=expand(f"{BENCH_DIR}/{{sweep}}.csv", sweep=SWEEPS),
         fast_path=rules.bench_fast_path.output.table,
@@ -256,6 +211,8 @@ rule benchmarks:
         f"{BENCH_DIR}/summary.md",
     params:
         bench=BENCH,
+    log:
+        f"{BENCH_DIR}/logs/summary.log",
     conda:
         STUDY_ENV
     script:

@@ -1,0 +1,73 @@
+# The benchmark target's settings and sweep points (config/benchmarks.yaml), for
+# rules/benchmarks.smk; read only when a benchmark target is asked for.
+
+import yaml
+
+with open(os.path.join(workflow.basedir, config["benchmarks_config"])) as handle:
+    BENCH = yaml.safe_load(handle)
+BENCH_DIR = "results/benchmarks"
+
+
+# the study's engine settings for the benchmark condition (engine.yaml fills the rest)
+BENCH_BASE_ENGINE = workflow_engine(config["engine"] | BENCH["condition"])
+
+
+def paper_engine(overrides):
+    """config/engine.yaml (the paper's protocol) for the benchmark condition, with ``overrides``;
+    nothing of the study's engine section."""
+    return workflow_engine(BENCH["condition"] | overrides)
+
+
+def timestep_point(dt, checked=True):
+    """A fixed timestep dt; the schedule is physical (per unit time), so nothing else changes."""
+    point = {"timestep": dt, "adaptive_timestep": False, "max_timestep": max(dt, BENCH_BASE_ENGINE["max_timestep"])}
+    if not checked:
+        point["steps_per_collision"] = 1e-6
+    return point
+
+
+def sweep_points():
+    """{sweep: {point: (engine overrides, seeds, N)}}; the first point of a sweep is its reference."""
+    seeds, t, size = BENCH["seeds"], BENCH["timestep"], BENCH["size"]
+    sweeps = {
+        "timestep": {f"dt{dt:.1e}": (timestep_point(dt), seeds, size) for dt in sorted(t["values"])},
+        "timestep_unchecked": {f"dt{dt:.1e}": (timestep_point(dt, checked=False), t["unchecked_seeds"], size)
+                               for dt in sorted(t["unchecked_values"])},
+        "schedule": {name: (p.get("engine", {}), p.get("seeds", seeds), size) for name, p in BENCH["schedule"].items()},
+        "tolerance": {f"tol{tol:.0e}": ({"final_force_tolerance": tol}, seeds, size)
+                      for tol in sorted(BENCH["tolerance"]["values"])},
+        "extreme": {name: (engine, BENCH["extreme"]["seeds"], size)
+                    for name, engine in BENCH["extreme"]["points"].items()},
+    }
+    rate = BENCH["rate"]
+    sweeps["rate"] = {name: (paper_engine(point), rate["seeds"], rate["size"]) for name, point in rate["points"].items()}
+    control = BENCH["timestep_control"]
+    for n in control["sizes"]:
+        fixed = {"adaptive_timestep": False, "timestep": control["fixed_timestep"]}
+        sweeps[f"timestep_control_N{n}"] = {
+            "fixed": (control["engine"] | fixed, control["seeds"], n),
+            "adaptive": (control["engine"] | {"adaptive_timestep": True}, control["seeds"], n),
+        }
+    return sweeps
+
+
+SWEEPS = sweep_points()
+SWEEP_X = {  # what each sweep's points stand for on a plot
+    **{sweep: [0, 1] for sweep in SWEEPS if sweep.startswith("timestep_control")},
+    "timestep": sorted(BENCH["timestep"]["values"]),
+    "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
+    "schedule": list(range(len(BENCH["schedule"]))),
+    "rate": list(range(len(BENCH["rate"]["points"]))),
+    "tolerance": sorted(BENCH["tolerance"]["values"]),
+    "extreme": list(range(len(BENCH["extreme"]["points"]))),
+}
+NO_REFERENCE = ("extreme",)  # sweeps whose points are other physics, not approximations
+
+
+def point_engine(wildcards):
+    return json.dumps(BENCH_BASE_ENGINE | SWEEPS[wildcards.sweep][wildcards.point][0], sort_keys=True)
+
+
+def sweep_records(sweep):
+    return [f"{BENCH_DIR}/runs/{sweep}/{point}/seed{seed}.json"
+            for point, (_, seeds, _) in SWEEPS[sweep].items() for seed in range(1, seeds + 1)]
