@@ -155,3 +155,74 @@ def test_paired_exponent_difference_cancels_what_the_pairs_share():
     assert low < 1.0 < high and high - low < 0.1 and value == pytest.approx(1.0, abs=0.05)
     with pytest.raises(ValueError, match="differ in number"):
         paired_exponent_difference((k, first, (0.4, 2.1)), (k, second[:5], (0.4, 2.1)))
+
+
+def known_law_spectra(rng, grid: str, nu: float, samples: int) -> tuple[np.ndarray, np.ndarray, float]:
+    """(S, 4, M, M) spectra whose pressure is a Gaussian field with C_ring_11 = k^-nu (the
+    other components weak white noise), on one of GRIDS, and k and L."""
+    box, n_max, _ = GRIDS[grid]
+    sigma1, k = gaussian_pressure_spectra(rng, box, n_max, nu, samples)
+    shape = (samples, 3, *sigma1.shape[1:])
+    values = np.zeros((samples, 4, *sigma1.shape[1:]), dtype=complex)
+    values[:, 0] = sigma1
+    values[:, 1:] = (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 1e-2 / box
+    return values, k, box
+
+
+NU_SHELLS = {"paper": (1, 16), "N1024": (1, 6)}  # k up to ~1 on both grids, as the configs fit
+
+
+@pytest.mark.parametrize("grid", list(GRIDS))
+@pytest.mark.parametrize("nu", [0.0, 0.5, 1.0, 1.5])
+def test_spectral_nu_recovers_the_law_of_gaussian_spectra(grid, nu):
+    """nu from C_ring_11 over the lowest shells (the study's own correlation matrices and
+    bootstrap) holds the true nu within its interval, on the paper's grid and N = 1024's."""
+    from analysis.correlations import correlation_matrices
+
+    rng = np.random.default_rng(100 + int(10 * nu) + len(grid))
+    values, k, box = known_law_spectra(rng, grid, nu, samples=16)
+    c = correlation_matrices(values, k, box)
+    first, last = NU_SHELLS[grid]
+    window = (c.shell_k[first - 1] * 0.999, c.shell_k[last - 1] * 1.001)
+    fit = bootstrap_exponent(c.shell_k, c.per_sample_radial_shell[:, 0, 0], lambda rows: rows.mean(axis=0), window,
+                             resamples=300)
+    assert fit.low < nu < fit.high and abs(fit.value - nu) < 0.2
+
+
+def test_spectral_nu_intervals_cover_at_close_to_the_nominal_rate_on_the_paper_grid():
+    """40 synthetic ensembles (nu = 1, the paper's grid, 10 samples): the 95 % interval of
+    nu holds the truth in 34-40 of them."""
+    from analysis.correlations import correlation_matrices
+
+    rng = np.random.default_rng(12)
+    hits = 0
+    for _ in range(40):
+        values, k, box = known_law_spectra(rng, "paper", 1.0, samples=10)
+        c = correlation_matrices(values, k, box)
+        window = (c.shell_k[0] * 0.999, c.shell_k[15] * 1.001)
+        fit = bootstrap_exponent(c.shell_k, c.per_sample_radial_shell[:, 0, 0], lambda rows: rows.mean(axis=0),
+                                 window, resamples=200, seed=int(rng.integers(1 << 30)))
+        hits += fit.low < 1.0 < fit.high
+    assert 34 <= hits <= 40
+
+
+def test_nu_plus_eta_grid_holds_two_for_a_known_law_through_the_ensemble():
+    """The whole ensemble step on spectra of C_ring_11 = k^-1 (N = 1024's grid): nu and
+    eta_grid = 2 - nu_V each near 1, and the joint-bootstrap interval of nu + eta_grid
+    holds 2."""
+    from analysis.ensemble import ensemble_dataset
+    from analysis.spectrum import Spectrum
+    from analysis.spectrum_file import spectrum_dataset
+
+    rng = np.random.default_rng(21)
+    values, k, box = known_law_spectra(rng, "N1024", 1.0, samples=16)
+    spectra = [spectrum_dataset(Spectrum(v, k, box), "nufft", 1e-12, {"mu": 1.0, "model": "A", "protocol": "standard",
+                                                                      "seed": s}, 1024)
+               for s, v in enumerate(values, start=1)]
+    _, _, window = GRIDS["N1024"]
+    ds = ensemble_dataset(spectra, nu_window=(0.2, 1.45), eta_window=window, radii=np.geomspace(1.0, box / 4, 16),
+                          resamples=200)
+    a = ds.attrs
+    assert abs(a["nu"] - 1.0) < 0.25 and abs(a["eta_grid"] - 1.0) < 0.25
+    assert a["nu_plus_eta_grid_low"] < 2.0 < a["nu_plus_eta_grid_high"]
+    assert list(ds["sample_seed"].values) == list(range(1, 17))

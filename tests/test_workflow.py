@@ -48,10 +48,21 @@ def project(tmp_path_factory) -> Path:
     return target
 
 
-@pytest.mark.parametrize("config", ["config/config.yaml", "config/ci.yaml", "config/paper.yaml"])
+@pytest.mark.parametrize("config", ["config/config.yaml", "config/ci.yaml", "config/paper.yaml",
+                                    "config/reference.yaml"])
 def test_dag_of_every_shipped_config_builds(project, config):
+    """Every shipped config builds its DAG; one with several sizes draws the finite-size
+    figure, one with a single size says it skips it; outputs go to the config's folder."""
+    import yaml
+
+    study = yaml.safe_load((project / config).read_text())
     result = snakemake(project, "-n", "--configfile", config)
     assert "packing" in result.stdout and "fig9_switch_protocol" in result.stdout
+    assert f"{study.get('results', 'results')}/figures/structure_compression.pdf" in result.stdout
+    if len(study["sizes"]) > 1:
+        assert "finite_size.pdf" in result.stdout
+    else:
+        assert "skipping finite_size" in result.stderr
 
 
 def test_dag_of_the_benchmark_target_builds(project):

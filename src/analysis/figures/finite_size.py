@@ -1,7 +1,8 @@
 """The exponents against system size (issue 10): nu_block, eta_grid and the torque alpha
 of every condition, with their intervals, against 1/sqrt(N) (proportional to 1/L), and a
-weighted linear trend in 1/sqrt(N), extrapolated to the infinite cell where there are at
-least three sizes (two leave the line no residual to judge it by)."""
+weighted linear trend in 1/sqrt(N) extrapolated to the infinite cell: fitted where there
+are three sizes or more; with two, the line through them (dotted: two sizes leave no
+residual to judge the linear form by, so its extrapolation is an assumption)."""
 
 from __future__ import annotations
 
@@ -39,8 +40,8 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     """``inputs["exponents"]``: exponents.csv (one row per condition and size).  Intervals
     are the ensembles' bootstrap intervals; with three sizes or more the trend line weighs
     each size by the inverse square of its interval's half-width (a rough standard error),
-    and its intercept at 1/sqrt(N) = 0 is given with that weighting's standard error; two
-    sizes are only joined."""
+    and its intercept at 1/sqrt(N) = 0 is given with that weighting's standard error; with
+    two sizes the line through them is drawn dotted, its intercept marked as assumed."""
     conditions = _rows(inputs["exponents"])
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
     sizes = sorted({int(r["n_particles"]) for rows in conditions.values() for r in rows})
@@ -62,8 +63,11 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
                 a, b, error = weighted_trend(x[finite], value[finite], half[finite])
                 line = np.array([0.0, x.max()])
                 ax.plot(line, a + b * line, "--", color=color, lw=0.8, label=f"  trend → {a:.2f} ± {error:.2f}")
-            elif finite.sum() == 2:
-                ax.plot(x[finite], value[finite], "--", color=color, lw=0.8)
+            elif finite.sum() == 2:  # the line through both, extrapolated; nothing tests its linearity
+                a, b, error = weighted_trend(x[finite], value[finite], half[finite])
+                line = np.array([0.0, x.max()])
+                ax.plot(line, a + b * line, ":", color=color, lw=0.8,
+                        label=f"  2 sizes, linear → {a:.2f} ± {error:.2f} (assumed)")
         for reference in references:
             ax.axhline(reference, color="0.6", lw=0.6, ls=":")
         ax.set_xlim(left=-0.002)
