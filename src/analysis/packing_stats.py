@@ -17,12 +17,14 @@ import xarray as xr
 SLIDING_TOLERANCE = 1e-6  # relative: a capped contact sits at mu F_n to round-off
 
 # Published values for bidisperse disks (50:50, diameter ratio 1.4, as here), at jamming
-# onset (P -> 0), rattlers removed.  The frictional ones are ranges read from the cited
-# works' figures for compression protocols; they depend on the protocol's rate and damping.
+# onset (P -> 0), rattlers removed.  The frictionless ones are O'Hern et al.'s large-N
+# values.  The frictional ones are approximate ranges for compression protocols as the
+# cited works report them (they depend on the rate and damping); this project has not
+# re-read them off those papers' figures, so they are a rough guide, not a test.
 LITERATURE = {
     "mu = 0": ("φ_J = 0.842, z_J = 4 (isostatic)",
                "O'Hern, Silbert, Liu, Nagel, PRE 68, 011306 (2003)"),
-    "mu = 1": ("φ_J ≈ 0.78–0.80, z_J ≈ 3.1–3.3 (z_J → 3 = d + 1 as μ → ∞)",
+    "mu = 1": ("φ_J ≈ 0.78–0.80, z_J ≈ 3.1–3.3, approximate (z_J → 3 = d + 1 as μ → ∞)",
                "Shundyak, van Hecke, van Saarloos, PRE 75, 010301(R) (2007); "
                "Papanikolaou, O'Hern, Shattuck, PRL 110, 198002 (2013)"),
 }
