@@ -19,13 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.outputs import write_csv
 from engine.cell import PeriodicCell
 from engine.initial_state import random_start
 from engine.lammps_system import create_system, read_state
 from engine.params import engine_parameters
 from engine.runtime import start_lammps
 from engine.state import DiskState
+from formats.tables import write_csv
 
 
 def dense_packing(n: int, seed: int):

@@ -21,7 +21,7 @@ import sys
 import time
 from pathlib import Path
 
-from analysis.outputs import write_csv
+from formats.tables import write_csv
 
 COLUMNS = ["n_particles", "start_seconds", "steps", "steps_per_second", "atom_steps_per_second", "peak_rss_mb",
            "bytes_per_disk", "machine_memory_gb", "largest_n_estimate"]

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from analysis.outputs import write_csv
+from formats.tables import write_csv
 
 COLUMNS = ["n_particles", "ranks", "wall_s", "goal_s", "wall_over_goal", "md_steps", "atom_steps_per_s", "cycles",
            "rollbacks", "dilute_md_steps", "jamming_md_steps", "final_md_steps", "phi_J", "phi", "z", "pressure",

@@ -27,10 +27,10 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.outputs import write_text
 from analysis.spectrum_file import make_spectrum_file
-from engine.packing_io import read_packing
 from engine.simulate import make_packing, parameters_from_args
+from formats.packing import read_packing
+from formats.tables import write_text
 
 
 def cpu_seconds() -> float:

@@ -16,8 +16,8 @@ import numpy as np
 import xarray as xr
 
 from analysis.ensemble import ensemble_dataset
-from analysis.outputs import write_csv
 from analysis.windows import FitWindows
+from formats.tables import write_csv
 
 COLUMNS = ["n_particles", "samples", "subsets", "nu_width", "nu_spread", "eta_width", "eta_spread",
            "nu_mean", "eta_mean"]

@@ -21,12 +21,12 @@ import numpy as np
 from analysis.balance import balance_residuals
 from analysis.fields import coarse_grained_fields
 from analysis.network import ContactNetwork
-from analysis.outputs import save_figure, write_csv
 from analysis.spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 from analysis.variance import pressure_variance
 from engine.cell import PeriodicCell
 from engine.contact_law import evaluate_contacts
 from engine.params import engine_parameters
+from formats.tables import save_figure, write_csv
 
 TOLERANCES = (1e-3, 1e-6, 1e-9, 1e-10, 1e-11, 1e-12, 1e-14)
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.outputs import save_figure, write_csv
+from formats.tables import save_figure, write_csv
 
 COLUMNS = ["rule", "jobs", "wall_total_s", "wall_mean_s", "wall_max_s", "cpu_total_s", "max_rss_mb"]
 

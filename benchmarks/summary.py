@@ -11,7 +11,7 @@ import csv
 import json
 from pathlib import Path
 
-from analysis.outputs import write_text
+from formats.tables import write_text
 
 SECTIONS = [  # (title, csv name, columns; None = all)
     ("Timestep (physical protocol fixed; reference: the smallest dt)", "timestep.csv",

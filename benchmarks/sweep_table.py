@@ -32,8 +32,8 @@ import numpy as np
 import xarray as xr
 
 from analysis.ensemble import ensemble_dataset
-from analysis.outputs import save_figure, write_csv
 from analysis.windows import FitWindows
+from formats.tables import save_figure, write_csv
 
 COLUMNS = [
     "point", "x", "runs", "ok", "wall_s", "cpu_s", "peak_rss_mb", "md_steps",

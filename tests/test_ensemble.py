@@ -8,7 +8,7 @@ import xarray as xr
 
 from analysis.ensemble import ensemble_dataset, main
 from analysis.spectrum import hardy_spectrum_nufft
-from analysis.spectrum_file import spectrum_dataset
+from analysis.spectrum_file import checked_spectrum_dataset as spectrum_dataset
 from test_correlations import random_contacts
 
 

@@ -14,10 +14,10 @@ import pytest
 from engine.cell import PeriodicCell
 from engine.contact_law import evaluate_contacts
 from engine.lammps_system import read_forces, read_state
-from engine.packing_io import read_packing
 from engine.simulate import make_packing, parameters_from_args
 from engine.state import DiskState
 from engine_helpers import contact_force_components, lammps_with, law, random_overlapping_state
+from formats.packing import read_packing
 
 TESTS = Path(__file__).resolve().parent
 FAST = TESTS / "fast_engine.yaml"

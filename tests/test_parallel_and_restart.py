@@ -13,9 +13,9 @@ import numpy as np
 
 from engine.cell import PeriodicCell
 from engine.lammps_system import read_forces, read_state, restore_system
-from engine.packing_io import read_packing
 from engine.runtime import start_lammps
 from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
+from formats.packing import read_packing
 
 TESTS = Path(__file__).resolve().parent
 MPIEXEC = Path(sys.prefix) / "bin" / "mpiexec"

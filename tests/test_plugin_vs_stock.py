@@ -16,11 +16,11 @@ from pathlib import Path
 import numpy as np
 
 from engine.lammps_system import create_system, read_forces, read_state
-from engine.packing_io import read_packing
 from engine.runtime import start_lammps
 from engine.simulate import make_packing, parameters_from_args
 from engine.state import DiskState
 from engine_helpers import TEST_CHECKS, lammps_with, law
+from formats.packing import read_packing
 
 STEPS, EVERY, DT = 1000, 250, 1e-4
 FAST = Path(__file__).with_name("fast_engine.yaml")

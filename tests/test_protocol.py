@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from engine.cell import PeriodicCell
-from engine.packing_io import read_packing, read_structure, read_trace
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
+from formats.packing import read_packing, read_structure, read_trace
 
 FAST = Path(__file__).with_name("fast_engine.yaml")
 N = 64

@@ -6,7 +6,8 @@ import numpy as np
 import xarray as xr
 
 from analysis.spectrum import hardy_spectrum_direct
-from analysis.spectrum_file import complex_values, main
+from analysis.spectrum_file import main
+from formats.spectrum import complex_values
 from test_balance import balanced_network
 
 
@@ -60,7 +61,7 @@ def test_a_spectrum_file_records_its_packing(tmp_path):
     import xarray as xr
 
     from analysis.spectrum_file import make_spectrum_file
-    from engine.packing_io import write_atomically
+    from formats.netcdf import write_atomically
 
     box = 4.0
     position = np.array([[0.5, 0.5], [1.1, 0.5], [2.5, 3.9], [2.5, 0.2]])
@@ -90,8 +91,8 @@ def test_results_are_written_atomically_with_the_umask_permissions(tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from analysis.outputs import save_figure, write_csv, write_text
-    from engine.packing_io import write_atomically
+    from formats.netcdf import write_atomically
+    from formats.tables import save_figure, write_csv, write_text
 
     old = os.umask(0o022)
     try:

@@ -81,8 +81,8 @@ def synthetic_packing(seed: int, saved: list[tuple[float, float]], n: int = 40, 
     final state and for each saved (target, pressure) state."""
     import xarray as xr
 
-    from engine.packing_io import structure_variables
     from engine.state import StructureSnapshot
+    from formats.packing import structure_variables
 
     rng = np.random.default_rng(seed)
     radii = rng.choice([0.35, 0.49], n)

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from engine.lammps_system import read_monitor, refresh
-from engine.packing_io import read_packing, read_trace
 from engine.simulate import make_packing, parameters_from_args
 from engine.state import DiskState
 from engine.timestep import adaptive_timestep, contact_frequency_squared, impact_collision_time, impact_overlap
 from engine_helpers import lammps_with, law
+from formats.packing import read_packing, read_trace
 
 FAST = Path(__file__).with_name("fast_engine.yaml")
 RADII = (0.35, 0.49)

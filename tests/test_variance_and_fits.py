@@ -211,8 +211,8 @@ def test_nu_plus_eta_grid_holds_two_for_a_known_law_through_the_ensemble():
     eta_grid = 2 - nu_V each near 1, and the joint-bootstrap interval of nu + eta_grid
     holds 2."""
     from analysis.ensemble import ensemble_dataset
-    from analysis.spectrum import Spectrum
-    from analysis.spectrum_file import spectrum_dataset
+    from analysis.spectrum_file import checked_spectrum_dataset as spectrum_dataset
+    from formats.spectrum import Spectrum
 
     rng = np.random.default_rng(21)
     values, k, box = known_law_spectra(rng, "N1024", 1.0, samples=16)

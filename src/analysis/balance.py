@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .spectrum import Spectrum
+from formats.spectrum import Spectrum
 
 
 def polar_angle_grid(k: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -47,14 +47,12 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from engine.atomic import netcdf_global_attributes
-from engine.packing_io import write_atomically
+from formats.netcdf import netcdf_global_attributes, write_atomically
+from formats.spectrum import COMPONENTS, complex_values
 
 from .cli import run_reporting_bad_input
 from .correlations import block_average, correlation_matrices
 from .fits import Exponent, bootstrap_exponent, grid_model_exponent, log_slope, percentile_interval
-from .spectrum import COMPONENTS
-from .spectrum_file import complex_values
 from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
 from .windows import FitWindows

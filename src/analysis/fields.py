@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import j0
 
-from .spectrum import Spectrum
+from formats.spectrum import Spectrum
 
 QUADRATURE_NODES = 96
 

@@ -25,26 +25,12 @@ Two evaluations:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
+from formats.spectrum import Spectrum
+
 from .network import ContactNetwork
-
-COMPONENTS = ("sigma1", "sigma2", "sigma3", "sigma4")
-
-
-@dataclass(frozen=True)
-class Spectrum:
-    """sigma_a(k) on the grid n_x, n_y in [-n_max, n_max]; ``values[a, ix, iy]``."""
-
-    values: np.ndarray  # (4, M, M) complex, M = 2 n_max + 1
-    k: np.ndarray  # (M,) wavenumbers 2 pi n / L [1/length]
-    box_length: float
-
-    @property
-    def n_max(self) -> int:
-        return (len(self.k) - 1) // 2
 
 
 def wavenumbers(n_max: int, box_length: float) -> np.ndarray:

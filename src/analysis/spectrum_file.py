@@ -2,14 +2,8 @@
 
     python -m analysis.spectrum_file PACKING.nc OUT.nc --n-max 64 [--tolerance 1e-12] [--method nufft]
 
-Layout (netCDF4): ``sigma_k_real(component, kx, ky)`` and ``sigma_k_imag(component, kx, ky)``,
-``component`` = sigma1..sigma4 (Eq. stress), coordinates ``kx``, ``ky`` = 2 pi n / L for
-n in [-n_max, n_max] [radians per length]; normalised as Eq. (hardy), so that the
-k = 0 value is the mean stress and sigma1(k=0) the virial pressure.  Attributes: the
-balance residuals (``divergence_residual``, ``radial_12_residual``, ``radial_34_residual``,
-see :mod:`analysis.balance`), ``method`` and ``tolerance`` of the evaluation, the box,
-and the packing's condition (mu, model, protocol, seed, n_particles, pressure,
-packing_fraction), copied so that later stages need not reopen the packing.
+The file's layout is ``formats.spectrum``'s (the spectrum with its balance residuals,
+see :mod:`analysis.balance`, and the packing's condition).
 """
 
 from __future__ import annotations
@@ -20,65 +14,24 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
 import xarray as xr
 
-from engine.atomic import netcdf_global_attributes
-from engine.packing_io import write_atomically
+from formats.netcdf import write_atomically
+from formats.spectrum import Spectrum, spectrum_dataset
 
 from .balance import balance_residuals
 from .cli import run_reporting_bad_input
 from .network import network_from_dataset
-from .spectrum import COMPONENTS, Spectrum, hardy_spectrum_direct, hardy_spectrum_nufft
-
-CONDITION_ATTRIBUTES = ("mu", "model", "protocol", "seed", "pressure", "packing_fraction", "target_pressure",
-                        "max_force_residual", "max_torque_residual")
+from .spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 
 
-def spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, packing_attrs: dict, n_particles: int) -> xr.Dataset:
+def checked_spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, packing_attrs: dict,
+                             n_particles: int) -> xr.Dataset:
+    """The spectrum file of ``spectrum`` with its balance checks (analysis.balance)."""
     residuals = balance_residuals(spectrum)
-    dims = ("component", "kx", "ky")
-    unit = "force/length"  # 2D stress
-    ds = xr.Dataset(
-        {
-            "sigma_k_real": (dims, spectrum.values.real,
-                             {"units": unit, "long_name": "real part of Hardy stress spectrum, Eq. (hardy)"}),
-            "sigma_k_imag": (dims, spectrum.values.imag,
-                             {"units": unit, "long_name": "imaginary part of Hardy stress spectrum, Eq. (hardy)"}),
-        },
-        coords={
-            "component": ("component", list(COMPONENTS),
-                          {"long_name": "spherical stress component, Eq. (stress): pressure, two shears, torque"}),
-            "kx": ("kx", spectrum.k, {"units": "1/length", "long_name": "wavevector x component 2 pi n_x / L"}),
-            "ky": ("ky", spectrum.k, {"units": "1/length", "long_name": "wavevector y component 2 pi n_y / L"}),
-        },
-        attrs={
-            **netcdf_global_attributes("Hardy stress spectrum of one packing (Lemaitre et al., PRB 103, 054110)",
-                                       "python -m analysis.spectrum_file", f"spectrum ({method}) of a packing file"),
-            "method": method,
-            "tolerance": float(tolerance),
-            "n_max": int(spectrum.n_max),
-            "box_length": float(spectrum.box_length),
-            "n_particles": int(n_particles),
-            "divergence_residual": residuals.divergence,
-            "radial_12_residual": residuals.radial_12,
-            "radial_34_residual": residuals.radial_34,
-        },
-    )
-    for name in CONDITION_ATTRIBUTES:
-        if name in packing_attrs:
-            ds.attrs[name] = packing_attrs[name]
-    return ds
-
-
-def complex_values(ds: xr.Dataset) -> np.ndarray:
-    """sigma_a(k) as a complex (4, M, M) array from a spectrum dataset."""
-    return ds["sigma_k_real"].values + 1j * ds["sigma_k_imag"].values
-
-
-def read_spectrum(ds: xr.Dataset) -> Spectrum:
-    """The :class:`Spectrum` a spectrum file holds."""
-    return Spectrum(values=complex_values(ds), k=ds["kx"].values, box_length=float(ds.attrs["box_length"]))
+    return spectrum_dataset(spectrum, method, tolerance, packing_attrs, n_particles,
+                            {"divergence_residual": residuals.divergence, "radial_12_residual": residuals.radial_12,
+                             "radial_34_residual": residuals.radial_34})
 
 
 def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float = 1e-12, method: str = "nufft") -> xr.Dataset:
@@ -92,7 +45,7 @@ def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float = 
         tolerance = 0.0
     else:
         raise ValueError(f"unknown method {method!r} (expected 'nufft' or 'direct')")
-    result = spectrum_dataset(spectrum, method, tolerance, dict(ds.attrs), network.n_particles)
+    result = checked_spectrum_dataset(spectrum, method, tolerance, dict(ds.attrs), network.n_particles)
     result.attrs["source_packing"] = str(packing)
     result.attrs["source_packing_sha256"] = hashlib.sha256(Path(packing).read_bytes()).hexdigest()
     write_atomically(result, out)

@@ -34,9 +34,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from engine.atomic import netcdf_global_attributes
 from engine.cell import PeriodicCell
-from engine.packing_io import read_packing, read_structure, write_atomically
+from formats.netcdf import netcdf_global_attributes, write_atomically
+from formats.packing import read_packing, read_structure
 
 from .cli import run_reporting_bad_input
 from .correlations import shell_index

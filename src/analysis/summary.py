@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from formats.tables import write_csv, write_text
+
 from .fits import paired_exponent_difference
-from .outputs import write_csv, write_text
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (

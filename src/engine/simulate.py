@@ -57,8 +57,10 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
     ``start`` (a :class:`~engine.state.DiskState`) replaces the seeded random
     start; it is validated first.  ``data_file``: also a LAMMPS data file of the final
     packing (for OVITO)."""
+    from formats.netcdf import write_atomically
+    from formats.packing import packing_dataset
+
     from .lammps_system import explain_blow_up, is_timestep_failure, write_data
-    from .packing_io import packing_dataset, write_atomically
     from .protocol import JammingProtocol
     from .runtime import refuse_if_too_large, start_lammps
 

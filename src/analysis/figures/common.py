@@ -1,7 +1,7 @@
 """What the paper's figures share: matplotlib set-up (Agg), labels and units, log axes,
 fitted power lines, force-chain panels.  Axes carry units in the study's units (lengths
 as the radii, stresses in force/length).  Each figure module draws from input paths
-and writes ``stem.pdf`` and ``stem.png`` (``analysis.outputs.save_figure``)."""
+and writes ``stem.pdf`` and ``stem.png`` (``formats.tables.save_figure``)."""
 
 from __future__ import annotations
 
@@ -16,9 +16,10 @@ import xarray as xr  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
+from formats.tables import save_figure  # noqa: E402, F401
+
 from ..force_chains import force_chains  # noqa: E402
 from ..network import load_network  # noqa: E402
-from ..outputs import save_figure  # noqa: E402, F401
 
 LABELS = [r"$\sigma_1$", r"$\sigma_2$", r"$\sigma_3$", r"$\sigma_4$"]
 STRESS = "force/length"

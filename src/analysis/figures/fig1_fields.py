@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from formats.spectrum import read_spectrum
+
 from ..fields import coarse_grained_fields
-from ..spectrum_file import read_spectrum
 from .common import LABELS, STRESS, condition_label, open_dataset, plt, save_figure
 
 

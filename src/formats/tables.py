@@ -1,6 +1,6 @@
 """Atomic writes of the study's tables, text and figures: each goes to a temporary name
 in its folder and is renamed when complete, so that an interrupted job leaves no
-half-written file.  (netCDF files: :func:`engine.packing_io.write_atomically`.)"""
+half-written file.  (netCDF files: :func:`formats.netcdf.write_atomically`.)"""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import csv
 import os
 from pathlib import Path
 
-from engine.atomic import temporary_beside as _temporary_beside
+from .netcdf import temporary_beside as _temporary_beside
 
 
 def write_csv(rows: list[dict], columns: list[str], out: Path) -> None:

@@ -1,4 +1,4 @@
-"""The packing file: one netCDF file per packing (format in ``docs/packing-format.md``).
+"""The packing file (writer and readers): one netCDF file per packing (format in ``docs/packing-format.md``).
 
 Conventions of the paper: r_ij = r_i - r_j (minimum image), n_ij = r_ij/|r_ij|,
 t_ij = n_ij rotated by +pi/2, F_ij = force exerted by j on i.  Each contact is stored
@@ -7,17 +7,17 @@ once, with contact_i < contact_j.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import xarray as xr
 
-from . import __version__
-from .atomic import compressed_encoding, netcdf_global_attributes, temporary_beside
-from .params import EngineParameters
-from .state import PackingResult, StageRecord, StructureSnapshot
+from engine import __version__
+from engine.params import EngineParameters
+from engine.state import PackingResult, StageRecord, StructureSnapshot
+
+from .netcdf import netcdf_global_attributes
 
 LENGTH, FORCE, TIME = "length", "force", "time"  # the study's units (config/engine.yaml)
 
@@ -168,19 +168,6 @@ def read_trace(dataset: xr.Dataset) -> list[StageRecord]:
     rows = zip(*(dataset[f"trace_{column}"].values for column in columns), strict=True)
     kinds = {"cycle": int, "kind": str, "md_steps": int}
     return [StageRecord(**{c: kinds.get(c, float)(v) for c, v in zip(columns, row, strict=True)}) for row in rows]
-
-
-def write_atomically(dataset: xr.Dataset, path: Path) -> None:
-    """Write to a temporary file in the same folder and rename it into place, so that a
-    reader (or a resumed workflow) never sees a half-written packing."""
-    path = Path(path)
-    tmp = temporary_beside(path)
-    try:
-        dataset.to_netcdf(tmp, engine="netcdf4", encoding=compressed_encoding(dataset))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def read_packing(path: Path) -> xr.Dataset:

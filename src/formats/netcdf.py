@@ -10,6 +10,8 @@ import os
 import tempfile
 from pathlib import Path
 
+import xarray as xr
+
 
 def _umask() -> int:
     mask = os.umask(0)
@@ -50,3 +52,21 @@ def compressed_encoding(dataset) -> dict:
     """zlib level 4 for every data variable (netCDF4), shuffle on."""
     return {name: {"zlib": True, "complevel": 4, "shuffle": True}
             for name, variable in dataset.data_vars.items() if variable.dtype.kind in "fiu"}
+
+
+def write_atomically(dataset: xr.Dataset, path: Path) -> None:
+    """Write to a temporary file in the same folder and rename it into place, so that a
+    reader (or a resumed workflow) never sees a half-written packing."""
+    path = Path(path)
+    tmp = temporary_beside(path)
+    try:
+        dataset.to_netcdf(tmp, engine="netcdf4", encoding=compressed_encoding(dataset))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def load_netcdf(path: Path) -> xr.Dataset:
+    """A netCDF file of the study loaded into memory (the file closed)."""
+    return xr.load_dataset(path, engine="netcdf4")
