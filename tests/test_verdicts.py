@@ -88,7 +88,9 @@ def test_paired_difference_removes_the_shared_seed_effect():
 
 
 @pytest.mark.parametrize("interval, pairs, verdict", [
-    ((0.3, 0.1, 0.5), 8, SUPPORTED), ((0.0, -0.1, 0.1), 8, CONTRADICTED),
-    ((0.1, -0.1, 0.4), 8, UNDECIDED), ((0.3, 0.1, 0.5), 3, UNDECIDED)])
+    ((0.4, 0.25, 0.5), 8, SUPPORTED), ((0.0, -0.1, 0.1), 8, CONTRADICTED),
+    ((0.02, 0.01, 0.04), 8, CONTRADICTED),  # significant but small: no excess worth the name
+    ((0.1, -0.1, 0.4), 8, UNDECIDED), ((0.4, 0.25, 0.5), 3, UNDECIDED)])
 def test_dilute_density_excess(interval, pairs, verdict):
+    """ln S ratios: an excess must be at least 20 % (ln 1.2 = 0.18) with confidence."""
     assert dilute_density_excess((*interval, pairs), 0.7, (1, 4)).verdict == verdict

@@ -155,16 +155,20 @@ def dilute_density_excess(log_ratio: tuple[float, float, float, int], packing_fr
              f"μ = 1 A over μ = 0, at φ = {packing_fraction:.3f}, the last saved state both reach unjammed")
     statistic = (f"S ratio = {np.exp(value):.2f} [{np.exp(low):.2f}, {np.exp(high):.2f}] "
                  f"({pairs} seed pairs, same start states)")
-    test = (f"ratio interval above 1: supported; below {1 + SMALLEST_EXCESS:g}: contradicted "
+    threshold = 1 + SMALLEST_EXCESS
+    test = (f"ratio interval above {threshold:g}: supported; below {threshold:g}: contradicted "
             f"(at least {FEW_PAIRS} pairs)")
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    if low > 0:
-        return Verdict(claim, statistic, test, SUPPORTED, "the interval excludes no excess")
-    if high < np.log1p(SMALLEST_EXCESS):
+    if low > np.log(threshold):
+        return Verdict(claim, statistic, test, SUPPORTED,
+                       f"the interval holds only excesses of {100 * SMALLEST_EXCESS:.0f} % or more")
+    if high < np.log(threshold):
+        excess = "a significant but small excess" if low > 0 else "no excess beyond the noise"
         return Verdict(claim, statistic, test, CONTRADICTED,
-                       f"the interval excludes an excess of {100 * SMALLEST_EXCESS:.0f} % or more")
-    return Verdict(claim, statistic, test, UNDECIDED, "the interval holds both no excess and a large one")
+                       f"{excess}: the interval excludes an excess of {100 * SMALLEST_EXCESS:.0f} % or more")
+    return Verdict(claim, statistic, test, UNDECIDED, f"the interval holds excesses below and above "
+                   f"{100 * SMALLEST_EXCESS:.0f} %")
 
 
 def identity_violations(c: np.ndarray) -> dict[str, float]:
