@@ -55,8 +55,8 @@ def compressed_encoding(dataset) -> dict:
 
 
 def write_atomically(dataset: xr.Dataset, path: Path) -> None:
-    """Write to a temporary file in the same folder and rename it into place, so that a
-    reader (or a resumed workflow) never sees a half-written packing."""
+    """Write a netCDF file (compressed) to a temporary name in its folder and rename it into
+    place, so that a reader (or a resumed workflow) never sees it half-written."""
     path = Path(path)
     tmp = temporary_beside(path)
     try:
@@ -65,8 +65,3 @@ def write_atomically(dataset: xr.Dataset, path: Path) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-
-
-def load_netcdf(path: Path) -> xr.Dataset:
-    """A netCDF file of the study loaded into memory (the file closed)."""
-    return xr.load_dataset(path, engine="netcdf4")

@@ -7,7 +7,8 @@ k = 0 value is the mean stress and sigma1(k=0) the virial pressure.  Attributes:
 balance residuals (``divergence_residual``, ``radial_12_residual``, ``radial_34_residual``,
 see :mod:`analysis.balance`), ``method`` and ``tolerance`` of the evaluation, the box,
 and the packing's condition (mu, model, protocol, seed, n_particles, pressure,
-packing_fraction), copied so that later stages need not reopen the packing.
+packing_fraction, target_pressure, max_force_residual, max_torque_residual), copied so
+that later stages need not reopen the packing.
 """
 
 from __future__ import annotations
