@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from analysis.fits import paired_mean_difference
 from analysis.verdicts import (
     CONTRADICTED,
     SUPPORTED,
@@ -15,7 +16,6 @@ from analysis.verdicts import (
     exponent_near,
     identity_violations,
     off_diagonal_blocks_vanish,
-    paired_mean_difference,
     positive_exponent,
 )
 

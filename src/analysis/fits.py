@@ -116,3 +116,18 @@ def paired_exponent_difference(first: tuple[np.ndarray, np.ndarray, tuple[float,
     draws = [delta(rng.integers(0, s, s)) for _ in range(resamples)]
     low, high = percentile_interval(draws, confidence) or (np.nan, np.nan)
     return delta(np.arange(s)), low, high
+
+
+def paired_mean_difference(first: dict[int, float], second: dict[int, float], confidence: float,
+                           resamples: int, seed: int = 0) -> tuple[float, float, float, int]:
+    """Mean over the seeds both ensembles share of first[s] - second[s], with its
+    percentile bootstrap interval over those seeds (resampled jointly: the pairs share
+    their start state), and the number of pairs."""
+    common = sorted(set(first) & set(second))
+    if len(common) < 2:
+        raise ValueError(f"a paired contrast needs >= 2 shared seeds, got {len(common)}")
+    d = np.array([first[s] - second[s] for s in common])
+    rng = np.random.default_rng(seed)
+    draws = d[rng.integers(0, len(d), size=(resamples, len(d)))].mean(axis=1)
+    low, high = percentile_interval(draws, confidence)
+    return float(d.mean()), low, high, len(common)

@@ -11,7 +11,7 @@ import xarray as xr
 
 from formats.tables import write_csv, write_text
 
-from .fits import paired_exponent_difference
+from .fits import paired_exponent_difference, paired_mean_difference
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (
@@ -21,7 +21,6 @@ from .verdicts import (
     Verdict,
     dilute_density_excess,
     identity_violations,
-    paired_mean_difference,
     paper_verdicts,
 )
 

@@ -83,6 +83,12 @@ def difference(first: dict, second: dict, name: str, symbol: str, claim: str, ex
     low, high = delta - half, delta + half
     statistic = _text(f"Δ{symbol}", delta, low, high) + " (independent ensembles)"
     test = "interval of the difference on the claimed side of 0: supported; on the other: contradicted"
+    return _signed_difference(claim, statistic, test, delta, low, high, expected_sign)
+
+
+def _signed_difference(claim: str, statistic: str, test: str, delta: float, low: float, high: float,
+                       expected_sign: float) -> Verdict:
+    """The claim that a difference has ``expected_sign``: its interval on that side of 0."""
     if low * high > 0 and np.sign(delta) == np.sign(expected_sign):
         return Verdict(claim, statistic, test, SUPPORTED, "the difference excludes 0, with the claimed sign")
     if low * high > 0:
@@ -98,11 +104,7 @@ def paired_difference(contrast: tuple[float, float, float, int], symbol: str, cl
     test = "paired interval on the claimed side of 0: supported; on the other: contradicted"
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    if low * high > 0 and np.sign(delta) == np.sign(expected_sign):
-        return Verdict(claim, statistic, test, SUPPORTED, "the difference excludes 0, with the claimed sign")
-    if low * high > 0:
-        return Verdict(claim, statistic, test, CONTRADICTED, "the difference excludes 0, with the other sign")
-    return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
+    return _signed_difference(claim, statistic, test, delta, low, high, expected_sign)
 
 
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) -> Verdict:
@@ -124,21 +126,6 @@ def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) 
 
 # the smallest excess of long-wavelength density fluctuations worth the name (beyond the paper)
 SMALLEST_EXCESS = 0.2
-
-
-def paired_mean_difference(first: dict[int, float], second: dict[int, float], confidence: float,
-                           resamples: int, seed: int = 0) -> tuple[float, float, float, int]:
-    """Mean over the seeds both ensembles share of first[s] - second[s], with its
-    percentile bootstrap interval over those seeds (resampled jointly: the pairs share
-    their start state), and the number of pairs."""
-    common = sorted(set(first) & set(second))
-    if len(common) < 2:
-        raise ValueError(f"a paired contrast needs >= 2 shared seeds, got {len(common)}")
-    d = np.array([first[s] - second[s] for s in common])
-    rng = np.random.default_rng(seed)
-    draws = d[rng.integers(0, len(d), size=(resamples, len(d)))].mean(axis=1)
-    low, high = np.quantile(draws, [(1 - confidence) / 2, (1 + confidence) / 2])
-    return float(d.mean()), float(low), float(high), len(common)
 
 
 def dilute_density_excess(log_ratio: tuple[float, float, float, int], packing_fraction: float,
