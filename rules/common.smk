@@ -56,11 +56,15 @@ def structure_path(condition, n):
 def structure_shells(n):
     """Shells of S(k) along the compression: k = 2 pi n / L up to analysis.structure_k_max,
     L the cell side of N disks at the target (at least the nu window's last shell)."""
+    return max(int(ANALYSIS["structure_k_max"] * box_length_estimate(n) / (2 * math.pi)), ANALYSIS["nu_shells"][1])
+
+
+def box_length_estimate(n):
+    """The cell side of N disks at the target, estimated before any packing (analysis.windows)."""
     from analysis.windows import estimated_box_length
 
     engine = next(iter(ENGINE.values()))
-    length = estimated_box_length(int(n), engine["radius_small"], engine["radius_large"])
-    return max(int(ANALYSIS["structure_k_max"] * length / (2 * math.pi)), ANALYSIS["nu_shells"][1])
+    return estimated_box_length(int(n), engine["radius_small"], engine["radius_large"])
 
 
 def workflow_engine(settings):
@@ -91,13 +95,11 @@ def check_engine_section():
 
 def check_fit_windows():
     """Bad or empty fit windows stop the workflow here, naming the key (analysis.windows)."""
-    from analysis.windows import FitWindows, estimated_box_length, window_problems
+    from analysis.windows import FitWindows, window_problems
 
     windows = FitWindows(tuple(ANALYSIS["nu_shells"]), tuple(ANALYSIS["eta_window_fraction"]), ANALYSIS["radii"])
-    engine = next(iter(ENGINE.values()))
     for n in SIZES:
-        length = estimated_box_length(n, engine["radius_small"], engine["radius_large"])
-        problems = window_problems(windows, ANALYSIS["n_max"], length)
+        problems = window_problems(windows, ANALYSIS["n_max"], box_length_estimate(n))
         if problems:
             raise ValueError(f"config (N = {n}): " + "; ".join(problems))
 
