@@ -80,9 +80,14 @@ def state_structure(positions: np.ndarray, radii: np.ndarray, box_length: float,
             "mean_neighbours": float(z.mean()), "touching_fraction": float(np.mean(z > 0))}
 
 
+def state_label(target: float) -> str:
+    """The label of the state saved for a requested packing fraction."""
+    return f"phi>={target:g}"
+
+
 def packing_states(ds: xr.Dataset, where: str) -> list[tuple[str, float, float, float, float, np.ndarray]]:
     """(label, target phi, phi, P, L, positions) of the saved states, then of the final packing."""
-    states = [(f"phi>={s.target_packing_fraction:g}", s.target_packing_fraction, s.packing_fraction, s.pressure,
+    states = [(state_label(s.target_packing_fraction), s.target_packing_fraction, s.packing_fraction, s.pressure,
                square_side(s.box, where), s.positions) for s in read_structure(ds)]
     final_box = (float(ds.attrs["box_length_x"]), float(ds.attrs["box_length_y"]))
     states.append((JAMMED, float("nan"), float(ds.attrs["packing_fraction"]), float(ds.attrs["pressure"]),
@@ -113,14 +118,14 @@ def low_k_log_by_seed(ds: xr.Dataset, state: int, first: int, last: int) -> dict
 
 def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap: float) -> xr.Dataset:
     """S(k), S_z(k), <z> and the fraction with a near contact per (seed, state, shell) for
-    the packings of one condition and size; every packing must have saved the same states."""
+    the packings of one condition and size; a state a packing did not save is NaN in it."""
     if n_shell < 1:
         raise ValueError(f"n_shell = {n_shell} must be >= 1")
     if gap < 0:
         raise ValueError(f"gap = {gap} must be >= 0")
     per_packing = [(where, ds, {state[0]: state for state in packing_states(ds, where)}) for where, ds in packings]
     targets = sorted({s[1] for _, _, states in per_packing for s in states.values() if s[0] != JAMMED})
-    labels = [f"phi>={t:g}" for t in targets] + [JAMMED]
+    labels = [state_label(t) for t in targets] + [JAMMED]
     empty = {"S_density": np.full(n_shell, np.nan), "S_neighbours": np.full(n_shell, np.nan),
              "mean_neighbours": np.nan, "touching_fraction": np.nan, "packing_fraction": np.nan, "pressure": np.nan,
              "box_length": np.nan}

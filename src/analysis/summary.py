@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from formats.packing import read_packing
 from formats.tables import write_csv, write_text
 
 from .fits import paired_exponent_difference, paired_mean_difference
@@ -48,7 +49,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
     """``packings``: (packing path, spectrum path) pairs relative to ``root``."""
     rows = []
     for packing, spectrum in packings:
-        ds = xr.load_dataset(root / packing, engine="netcdf4")
+        ds = read_packing(root / packing)
         attrs, sizes = dict(ds.attrs), dict(ds.sizes)
         rows.append(packing_statistics(ds) | {
                      "path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
