@@ -21,7 +21,7 @@ import numpy as np
 
 from engine.cell import PeriodicCell
 from engine.initial_state import random_start
-from engine.lammps_system import create_system, read_state
+from engine.lammps_system import create_system, read_state, world_rank, world_size
 from engine.params import engine_parameters
 from engine.runtime import start_lammps
 from engine.state import DiskState
@@ -41,7 +41,7 @@ def dense_packing(n: int, seed: int):
     lmp.command("unfix squeeze")
     lmp.command("run 5000")
     dense = read_state(lmp)
-    rank, nprocs = int(lmp.extract_setting("world_rank")), int(lmp.extract_setting("world_size"))
+    rank, nprocs = world_rank(lmp), world_size(lmp)
     lmp.close()
     # store the grains in spatial order, as LAMMPS's own atom sorting would, so that
     # neither style is timed on a memory layout that it would sort away later

@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from engine.lammps_system import read_forces, read_state
+from engine.lammps_system import read_forces, read_state, world_rank, world_size
 from engine_helpers import lammps_with, law, random_overlapping_state
 
 
@@ -22,9 +22,9 @@ def main(out: str, steps: int = 200) -> None:
     lmp.command(f"run {steps}")
     after = read_state(lmp)
     force, torque = read_forces(lmp)
-    if int(lmp.extract_setting("world_rank")) == 0:
+    if world_rank(lmp) == 0:
         np.savez(out, force=force, torque=torque, positions=after.positions, partners=after.partners,
-                 shear=after.tangential_displacement, nprocs=int(lmp.extract_setting("world_size")))
+                 shear=after.tangential_displacement, nprocs=world_size(lmp))
     lmp.close()
 
 

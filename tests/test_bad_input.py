@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from engine import plugin_abi
 from engine.params import ConfigError, engine_parameters
 from engine.simulate import main, make_packing, parameters_from_args
 from engine.state import DiskState
@@ -57,7 +58,7 @@ def test_parameter_errors_name_the_key():
 def test_too_large_timestep_stops_the_run_with_a_safe_value(tmp_path, capsys):
     status, err, out = run_cli(tmp_path, capsys, "adaptive_timestep=false", "timestep=0.01")
     assert status == 1
-    assert "timestep too large" in err and "dt must be <=" in err
+    assert plugin_abi.TIMESTEP_REFUSAL in err and "timestep too large" in err and "dt must be <=" in err
     assert_no_output(tmp_path)
 
 
@@ -65,7 +66,7 @@ def test_a_run_that_blows_up_is_stopped(tmp_path, capsys):
     # the timestep check switched off (steps_per_collision tiny): the dynamics explode
     status, err, out = run_cli(tmp_path, capsys, "adaptive_timestep=false", "timestep=0.05", "steps_per_collision=1e-6")
     assert status == 1
-    assert any(cause in err for cause in ("runaway overlap", "non-finite contact force", "Lost atoms"))
+    assert any(cause in err for cause in plugin_abi.BLOW_UP_CAUSES)
     assert "the run blew up at dt = 0.05" in err and "the timestep check was off" in err
     assert_no_output(tmp_path)
 

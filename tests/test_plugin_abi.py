@@ -1,4 +1,5 @@
-"""The names and texts the Python driver shares with the C++ plugin agree on both sides."""
+"""The names and error codes the Python driver shares with the C++ plugin agree on both
+sides, and each side defines them once."""
 
 from __future__ import annotations
 
@@ -6,29 +7,47 @@ import re
 from pathlib import Path
 
 from engine import plugin_abi
+from engine.build_plugin import PLUGIN_HEADERS, PLUGIN_SOURCES
 from engine.contact_law import Contacts, LawParameters
 from engine.params import _CHOICES
 
 PLUGIN = Path(plugin_abi.__file__).with_name("plugin")
+SHARED = (PLUGIN / "shared_names.h").read_text()
+OTHER_SOURCES = {name: (PLUGIN / name).read_text() for name in PLUGIN_SOURCES + PLUGIN_HEADERS
+                 if name != "shared_names.h"}
 SOURCE = (PLUGIN / "pair_hertz_mindlin_2d.cpp").read_text() + (PLUGIN / "pair_hertz_mindlin_2d.h").read_text()
 LAW = (PLUGIN / "contact_law.h").read_text()
-INIT = (PLUGIN / "plugin_init.cpp").read_text()
 
 
-def test_history_names_and_size():
-    assert f'fix_id_("{plugin_abi.HISTORY_FIX}")' in SOURCE
-    assert f'find_custom("{plugin_abi.PARTNER_ARRAY}"' in SOURCE
-    assert f'find_custom("{plugin_abi.TANGENTIAL_ARRAY}"' in SOURCE
-    assert re.search(rf"MAXCONTACT = {plugin_abi.MAXCONTACT};", SOURCE)
+def shared_cpp_names() -> dict[str, str | int]:
+    """Every ``inline constexpr`` of shared_names.h, name -> value."""
+    strings = dict(re.findall(r'inline constexpr char (\w+)\[\] = "([^"]*)";', SHARED))
+    integers = {name: int(value) for name, value in re.findall(r"inline constexpr int (\w+) = (\d+);", SHARED)}
+    assert SHARED.count("inline constexpr") == len(strings) + len(integers), "an entry the test cannot read"
+    return strings | integers
 
 
-def test_style_name_variable_and_messages():
-    assert f'"{plugin_abi.PAIR_STYLE}"' in INIT
-    assert f'find("{plugin_abi.COLLISION_TIME_VARIABLE}")' in SOURCE
-    assert plugin_abi.TIMESTEP_REFUSAL in SOURCE
-    for cause in plugin_abi.BLOW_UP_CAUSES:
-        if cause != "Lost atoms":  # LAMMPS's own message, not the plugin's
-            assert cause in SOURCE, cause
+def test_the_two_sides_define_the_same_names_with_the_same_values():
+    cpp = shared_cpp_names()
+    python = {name: getattr(plugin_abi, name) for name in cpp if hasattr(plugin_abi, name)}
+    assert python == cpp  # a name missing on the Python side, or a value typed differently
+    assert len(cpp) >= 10
+
+
+def test_no_other_plugin_source_spells_a_shared_string_out():
+    for value in (v for v in shared_cpp_names().values() if isinstance(v, str)):
+        for name, text in OTHER_SOURCES.items():
+            assert f'"{value}"' not in text, (name, value)
+
+
+def test_every_refusal_the_driver_matches_starts_with_its_code():
+    """The codes open the plugin's messages ("{} hertz/mindlin/2d: ..." with the code as the
+    first argument), so the driver's match does not depend on the prose."""
+    for code in ("TIMESTEP_REFUSAL", "RUNAWAY_OVERLAP", "NONFINITE_FORCE"):
+        call = rf'error->all\(FLERR, "\{{\}} hertz/mindlin/2d: (?:(?!error->).)*?names::{code}\b'
+        assert re.search(call, SOURCE, re.S), code
+    assert set(plugin_abi.BLOW_UP_CAUSES) == {plugin_abi.RUNAWAY_OVERLAP, plugin_abi.NONFINITE_FORCE,
+                                              plugin_abi.LAMMPS_LOST_ATOMS}
 
 
 def test_the_options_of_the_law_are_the_same_words_on_both_sides():

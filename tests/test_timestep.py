@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from engine.lammps_system import read_monitor, refresh
+from engine.plugin_abi import COLLISION_TIME_VARIABLE
 from engine.simulate import make_packing, parameters_from_args
 from engine.state import DiskState
 from engine.timestep import adaptive_timestep, contact_frequency_squared, impact_collision_time, impact_overlap
@@ -33,7 +34,7 @@ def test_contact_frequency_is_the_plugins(model, mu, rolling):
     overlap = 2e-3
     lmp = lammps_with(two_disks(overlap), law(model, mu=mu, rolling=rolling))
     lmp.command("thermo_style custom step c_contacts[1] vol")  # read_monitor needs only these columns here
-    lmp.command("variable hm2d_collision_time internal 0.0")
+    lmp.command(f"variable {COLLISION_TIME_VARIABLE} internal 0.0")
     refresh(lmp)
     plugin = float(lmp.extract_variable("hm2d_collision_time"))
     lmp.close()

@@ -20,9 +20,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-PLUGIN_SOURCES = ("pair_hertz_mindlin_2d.cpp", "plugin_init.cpp")
-PLUGIN_HEADERS = ("contact_law.h", "pair_hertz_mindlin_2d.h", "lammpsplugin_abi.h")
 SOURCE_DIR = Path(__file__).resolve().parent / "plugin"
+PLUGIN_SOURCES = ("pair_hertz_mindlin_2d.cpp", "plugin_init.cpp")
+# every header of the folder: one added later is part of the build's and the workflow's hash
+PLUGIN_HEADERS = tuple(sorted(path.name for path in SOURCE_DIR.glob("*.h")))
 BUILD_DIR = SOURCE_DIR / "build"
 
 
@@ -75,9 +76,7 @@ def source_digest() -> str:
 
 
 def _fingerprint(compiler: Path, version_number: int) -> str:
-    digest = hashlib.sha256()
-    for name in PLUGIN_SOURCES + PLUGIN_HEADERS:
-        digest.update((SOURCE_DIR / name).read_bytes())
+    digest = hashlib.sha256(source_digest().encode())
     digest.update(str(compiler).encode())
     digest.update(str(version_number).encode())
     return digest.hexdigest()[:16]

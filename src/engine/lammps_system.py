@@ -10,6 +10,7 @@ particle index, gathered over all MPI ranks.  One atom type per distinct radius
 from __future__ import annotations
 
 import ctypes
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -51,23 +52,42 @@ SCHEDULE_COMMANDS = ("run ", "timestep ", f"variable {COLLISION_TIME_VARIABLE} "
                      "velocity all set", "set group all omega")
 
 
+# the input deck of each LAMMPS instance being recorded (kept here, not on the instance)
+_DECKS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def start_input_deck(lmp) -> None:
     """Record from now on the commands that define the system (not the schedule's runs)."""
-    lmp.hm2d_input_deck = ["# LAMMPS commands issued by src/engine/lammps_system.py; atoms, velocities and",
-                           "# contact histories are set through the library interface (create_atoms, scatter);",
-                           "# the schedule's run/timestep/deform commands are the packing file's trace"]
+    _DECKS[lmp] = ["# LAMMPS commands issued by src/engine/lammps_system.py; atoms, velocities and",
+                   "# contact histories are set through the library interface (create_atoms, scatter);",
+                   "# the schedule's run/timestep/deform commands are the packing file's trace"]
 
 
 def input_deck(lmp) -> str:
-    return "\n".join(getattr(lmp, "hm2d_input_deck", []))
+    return "\n".join(_DECKS.get(lmp, []))
 
 
 def command(lmp, text: str) -> None:
     """``lmp.command(text)``, recorded in the input deck unless it is part of the schedule."""
     lmp.command(text)
-    deck = getattr(lmp, "hm2d_input_deck", None)
+    deck = _DECKS.get(lmp)
     if deck is not None and not text.startswith(SCHEDULE_COMMANDS):
         deck.append(text)
+
+
+def world_rank(lmp) -> int:
+    """This process's MPI rank in the LAMMPS instance."""
+    return int(lmp.extract_setting("world_rank"))
+
+
+def world_size(lmp) -> int:
+    """Number of MPI ranks the LAMMPS instance runs on."""
+    return int(lmp.extract_setting("world_size"))
+
+
+def lammps_version(lmp) -> str:
+    """LAMMPS's version number (e.g. 20240829), as written to the packing file."""
+    return str(lmp.version())
 
 
 def write_data(lmp, path) -> None:

@@ -114,7 +114,7 @@ class JammingProtocol:
         self.n_particles = n_particles
         self.seed = seed
         self.lmp = lmp
-        self.rank = int(lmp.extract_setting("world_rank"))
+        self.rank = system.world_rank(lmp)
         self.checkpoint = Checkpoint(checkpoint_dir, self.fingerprint(), self.rank) if checkpoint_dir else None
         self.verbose = verbose
         self.progress = Progress()
@@ -505,7 +505,7 @@ class JammingProtocol:
             net_torque=static.net_torque, pressure=static.pressure, packing_fraction=static.packing_fraction,
             max_force_residual=static.max_force_residual, max_torque_residual=static.max_torque_residual,
             cycles=progress.cycle, steps=progress.md_steps, wall_seconds=progress.wall_seconds,
-            lammps_version=str(self.lmp.version()),
+            lammps_version=system.lammps_version(self.lmp),
             trace=[StageRecord(**row) for row in progress.trace],
             jamming_packing_fraction=float(progress.jamming_packing_fraction
                                            if progress.jamming_packing_fraction is not None else static.packing_fraction),

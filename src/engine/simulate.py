@@ -60,14 +60,14 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
     from formats.netcdf import write_atomically
     from formats.packing import packing_dataset
 
-    from .lammps_system import explain_blow_up, is_timestep_failure, write_data
+    from .lammps_system import explain_blow_up, is_timestep_failure, world_rank, world_size, write_data
     from .protocol import JammingProtocol
     from .runtime import refuse_if_too_large, start_lammps
 
     lmp = start_lammps()
     try:
-        rank = int(lmp.extract_setting("world_rank"))
-        if int(lmp.extract_setting("world_size")) == 1:  # ranks may span machines, each with its share
+        rank = world_rank(lmp)
+        if world_size(lmp) == 1:  # ranks may span machines, each with its share
             refuse_if_too_large(n_particles)
         protocol = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose, start=start)
         try:

@@ -20,10 +20,11 @@
 #include <cmath>
 
 using namespace LAMMPS_NS;
+namespace names = hm2d::names;
 
 namespace {
 constexpr double PI = 3.14159265358979323846;
-constexpr int MAXC = PairHertzMindlin2D::MAXCONTACT;
+constexpr int MAXC = hm2d::names::MAXCONTACT;
 
 // slot of partner `tag` in a grain's history (partners are packed, 0 ends the list)
 inline int find_slot(const double *partners, double tag)
@@ -33,12 +34,12 @@ inline int find_slot(const double *partners, double tag)
   return -1;
 }
 
-inline int new_slot(double *partners, double *shear, double tag)
+inline int new_slot(double *partners, double *tangential, double tag)
 {
   for (int k = 0; k < MAXC; k++)
     if (partners[k] == 0.0) {
       partners[k] = tag;
-      shear[k] = 0.0;
+      tangential[k] = 0.0;
       return k;
     }
   return -1;
@@ -48,7 +49,7 @@ inline int new_slot(double *partners, double *shear, double tag)
 PairHertzMindlin2D::PairHertzMindlin2D(LAMMPS *lmp) :
     Pair(lmp), model_given_(false), steps_per_collision_(20.0), max_overlap_(0.2), check_every_(100),
     local_max_omega2_(0.0), local_max_overlap_(0.0), local_nonfinite_(0), idx_partner_(-1),
-    idx_shear_(-1), list_synced_(false), fix_id_("HM2D_HISTORY"), sync_fix_id_("HM2D_SYNC")
+    idx_tangential_(-1), list_synced_(false), fix_id_(hm2d::names::HISTORY_FIX), sync_fix_id_("HM2D_SYNC")
 {
   single_enable = 0;
   restartinfo = 0;                 // the driver re-issues pair_style after read_restart
@@ -157,18 +158,19 @@ void PairHertzMindlin2D::init_style()
 void PairHertzMindlin2D::locate_history()
 {
   int flag = 0, cols = 0;
-  idx_partner_ = atom->find_custom("hm2d_partner", flag, cols);
-  if (idx_partner_ < 0) {
-    modify->add_fix(fmt::format("{} all property/atom d2_hm2d_partner {} d2_hm2d_shear {} ghost no",
-                                fix_id_, MAXCONTACT, MAXCONTACT));
-    idx_partner_ = atom->find_custom("hm2d_partner", flag, cols);
+  idx_partner_ = atom->find_custom(names::PARTNER_ARRAY, flag, cols);
+  if (idx_partner_ < 0) {    // standalone use: the Python driver defines the arrays itself
+    modify->add_fix(fmt::format("{} all property/atom d2_{} {} d2_{} {} ghost no", fix_id_, names::PARTNER_ARRAY,
+                                MAXC, names::TANGENTIAL_ARRAY, MAXC));
+    idx_partner_ = atom->find_custom(names::PARTNER_ARRAY, flag, cols);
   }
-  if (flag != 1 || cols != MAXCONTACT)
-    error->all(FLERR, "hertz/mindlin/2d: per-atom array hm2d_partner has the wrong shape");
-  idx_shear_ = atom->find_custom("hm2d_shear", flag, cols);
-  if (idx_shear_ < 0 || flag != 1 || cols != MAXCONTACT)
-    error->all(FLERR, "hertz/mindlin/2d: per-atom array hm2d_shear is missing or has the wrong shape");
-  if (!modify->get_fix_by_id(sync_fix_id_)) modify->add_fix(sync_fix_id_ + " all hm2d/history");
+  if (flag != 1 || cols != MAXC)
+    error->all(FLERR, "hertz/mindlin/2d: per-atom array {} has the wrong shape", names::PARTNER_ARRAY);
+  idx_tangential_ = atom->find_custom(names::TANGENTIAL_ARRAY, flag, cols);
+  if (idx_tangential_ < 0 || flag != 1 || cols != MAXC)
+    error->all(FLERR, "hertz/mindlin/2d: per-atom array {} is missing or has the wrong shape",
+               names::TANGENTIAL_ARRAY);
+  if (!modify->get_fix_by_id(sync_fix_id_)) modify->add_fix(sync_fix_id_ + " all " + names::HISTORY_FIX_STYLE);
   list_synced_ = false;    // a run starts: read the history from the atoms
 }
 
@@ -196,7 +198,7 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
   // their divisions out of the other steps
   const bool check_now = update->setupflag || update->ntimestep % check_every_ == 0;
   if (neighbor->ago == 0 || !list_synced_) history_from_atoms();
-  double *pair_shear = pair_shear_.data();
+  double *pair_tangential = pair_tangential_.data();
   char *pair_touch = pair_touch_.data();
 
   double ncontact = 0.0, nslide = 0.0;
@@ -207,7 +209,7 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
-    double *shear_i = pair_shear + first_[ii];
+    double *tangential_i = pair_tangential + first_[ii];
     char *touch_i = pair_touch + first_[ii];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -216,7 +218,7 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
       const double radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) {    // not in contact: Dt restarts at 0 (NaN falls through, flagged below)
         if (update_history) {
-          shear_i[jj] = 0.0;
+          tangential_i[jj] = 0.0;
           touch_i[jj] = 0;
         }
         continue;
@@ -229,14 +231,14 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
       const double tx = -ny, ty = nx;           // t_ij = n_ij rotated by +pi/2
       const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1];
       const hm2d::ContactState state{r,       radius[i],   radius[j],   vx * nx + vy * ny,
-                                     vx * tx + vy * ty, omega[i][2], omega[j][2], shear_i[jj]};
+                                     vx * tx + vy * ty, omega[i][2], omega[j][2], tangential_i[jj]};
       const hm2d::Contact c = hm2d::evaluate_contact(law_, state, dt, update_history);
       const double fn = c.normal_force, fs = c.tangential_force;
 
       if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
 
       if (update_history) {
-        shear_i[jj] = c.tangential_displacement;
+        tangential_i[jj] = c.tangential_displacement;
         touch_i[jj] = 1;
       }
 
@@ -284,11 +286,11 @@ void PairHertzMindlin2D::history_from_atoms()
   int **firstneigh = list->firstneigh;
   const tagint *tag = atom->tag;
   double **partner = atom->darray[idx_partner_];
-  double **shear = atom->darray[idx_shear_];
+  double **tangential = atom->darray[idx_tangential_];
   first_.resize(inum + 1);
   first_[0] = 0;
   for (int ii = 0; ii < inum; ii++) first_[ii + 1] = first_[ii] + numneigh[ilist[ii]];
-  pair_shear_.assign(first_[inum], 0.0);
+  pair_tangential_.assign(first_[inum], 0.0);
   pair_touch_.assign(first_[inum], 0);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -296,7 +298,7 @@ void PairHertzMindlin2D::history_from_atoms()
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int k = find_slot(partner[i], (double) tag[jlist[jj] & NEIGHMASK]);
       if (k >= 0) {
-        pair_shear_[first_[ii] + jj] = shear[i][k];
+        pair_tangential_[first_[ii] + jj] = tangential[i][k];
         pair_touch_[first_[ii] + jj] = 1;
       }
     }
@@ -315,23 +317,23 @@ void PairHertzMindlin2D::history_to_atoms()
   int **firstneigh = list->firstneigh;
   const tagint *tag = atom->tag;
   double **partner = atom->darray[idx_partner_];
-  double **shear = atom->darray[idx_shear_];
+  double **tangential = atom->darray[idx_tangential_];
   for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < MAXCONTACT; k++) partner[i][k] = shear[i][k] = 0.0;
+    for (int k = 0; k < MAXC; k++) partner[i][k] = tangential[i][k] = 0.0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       if (!pair_touch_[first_[ii] + jj]) continue;
       const int j = jlist[jj] & NEIGHMASK;
-      const double value = pair_shear_[first_[ii] + jj];
+      const double value = pair_tangential_[first_[ii] + jj];
       const int ends[2] = {i, j};
       for (int e = 0; e < 2; e++) {
         const int g = ends[e];
         if (g >= nlocal) continue;
-        const int k = new_slot(partner[g], shear[g], (double) tag[ends[1 - e]]);
-        if (k < 0) error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXCONTACT);
-        shear[g][k] = value;
+        const int k = new_slot(partner[g], tangential[g], (double) tag[ends[1 - e]]);
+        if (k < 0) error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXC);
+        tangential[g][k] = value;
       }
     }
   }
@@ -339,7 +341,7 @@ void PairHertzMindlin2D::history_to_atoms()
 
 FixHM2DHistory::FixHM2DHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
-  if (narg != 3) error->all(FLERR, "fix hm2d/history takes no arguments (it is created by the pair style)");
+  if (narg != 3) error->all(FLERR, "fix {} takes no arguments (it is created by the pair style)", names::HISTORY_FIX_STYLE);
 }
 
 int FixHM2DHistory::setmask()
@@ -377,23 +379,23 @@ void PairHertzMindlin2D::stability_check()
 
   const double dt = update->dt;
   if (nonfinite)
-    error->all(FLERR, "hertz/mindlin/2d: non-finite contact force at step {} (the run blew up; "
-                      "reduce the timestep or the compression rate)", update->ntimestep);
+    error->all(FLERR, "{} hertz/mindlin/2d: non-finite contact force at step {} (the run blew up; "
+                      "reduce the timestep or the compression rate)", names::NONFINITE_FORCE, update->ntimestep);
   if (global[1] > max_overlap_)
-    error->all(FLERR, "hertz/mindlin/2d: runaway overlap at step {}: overlap / radius = {:.4g} > "
-                      "max_overlap = {:.4g}", update->ntimestep, global[1], max_overlap_);
+    error->all(FLERR, "{} hertz/mindlin/2d: runaway overlap at step {}: overlap / radius = {:.4g} > "
+                      "max_overlap = {:.4g}", names::RUNAWAY_OVERLAP, update->ntimestep, global[1], max_overlap_);
   if (global[0] > 0.0) {
     const double tcoll = PI / std::sqrt(global[0]);    // Hertz collision time at the current overlaps
     const double dt_safe = tcoll / steps_per_collision_;
     if (dt > dt_safe)
-      error->all(FLERR, "hertz/mindlin/2d: timestep too large at step {}: dt = {:.4g} but the Hertz "
+      error->all(FLERR, "{} hertz/mindlin/2d: timestep too large at step {}: dt = {:.4g} but the Hertz "
                         "collision time at the current overlaps is {:.4g}, so with {} steps per "
-                        "collision dt must be <= {:.4g}", update->ntimestep, dt, tcoll,
+                        "collision dt must be <= {:.4g}", names::TIMESTEP_REFUSAL, update->ntimestep, dt, tcoll,
                  steps_per_collision_, dt_safe);
     // A driver that wants the safe timestep after a blow-up (whose own message cannot
-    // know it) defines "variable hm2d_collision_time internal 0": every check passed
-    // stores the collision time there.
-    const int ivar = input->variable->find("hm2d_collision_time");
+    // know it) defines "variable <COLLISION_TIME_VARIABLE> internal 0": every check
+    // passed stores the collision time there.
+    const int ivar = input->variable->find(names::COLLISION_TIME_VARIABLE);
     if (ivar >= 0 && input->variable->internalstyle(ivar)) input->variable->internal_set(ivar, tcoll);
   }
 }

@@ -27,6 +27,7 @@
 #define HM2D_PAIR_HERTZ_MINDLIN_2D_H
 
 #include "contact_law.h"
+#include "shared_names.h"
 #include "fix.h"
 #include "pair.h"
 
@@ -46,8 +47,6 @@ class PairHertzMindlin2D : public Pair {
   void init_style() override;
   double init_one(int, int) override;
 
-  static constexpr int MAXCONTACT = 16;    // contacts per grain kept in the history
-
   void history_to_atoms();    // neighbour-list history -> per-atom arrays (fix hm2d/history)
 
  private:
@@ -64,9 +63,9 @@ class PairHertzMindlin2D : public Pair {
   double extra_[2];             // pvector: contacts, sliding contacts (summed by compute pair)
 
   // history: per neighbour-list entry during a run, per atom between rebuilds
-  int idx_partner_, idx_shear_;      // indices of the two darrays in atom->darray
+  int idx_partner_, idx_tangential_;    // indices of the two darrays in atom->darray
   std::vector<int> first_;           // first_[ii]: offset of neighbour entries of ilist[ii]
-  std::vector<double> pair_shear_;   // Dt of each neighbour entry (0 when not touching)
+  std::vector<double> pair_tangential_;    // Dt of each neighbour entry (0 when not touching)
   std::vector<char> pair_touch_;     // 1 if the entry was in contact at the last compute
   bool list_synced_;                 // pair arrays match the current neighbour list
   std::string fix_id_, sync_fix_id_;

@@ -25,7 +25,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   hm2d_plugin_t plugin;
   plugin.version = HM2D_LAMMPS_VERSION;
   plugin.style = "pair";
-  plugin.name = "hertz/mindlin/2d";
+  plugin.name = hm2d::names::PAIR_STYLE;
   plugin.info = "Hertz-Mindlin frictional disks, models A and B (Lemaitre et al. PRB 103, 054110)";
   plugin.author = "stress-correlations study";
   plugin.creator.v1 = &create_pair;
@@ -34,7 +34,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
-  plugin.name = "hm2d/history";
+  plugin.name = hm2d::names::HISTORY_FIX_STYLE;
   plugin.info = "keeps the hertz/mindlin/2d contact history in per-atom arrays across exchanges";
   plugin.creator.v2 = &create_fix;
   (*register_plugin)(&plugin, lmp);
