@@ -9,6 +9,7 @@ import xarray as xr
 from analysis.ensemble import ensemble_dataset, main
 from analysis.spectrum import hardy_spectrum_nufft
 from analysis.spectrum_file import checked_spectrum_dataset as spectrum_dataset
+from cf_checks import assert_cf_units
 from test_correlations import random_contacts
 
 
@@ -45,7 +46,10 @@ def test_ensemble_cli_writes_the_file(tmp_path):
     out = tmp_path / "ensemble.nc"
     assert main([*map(str, paths), "--out", str(out), "--nu-window", "0.3", "3.5", "--eta-window", "1", "4",
                  "--resamples", "50"]) == 0
-    assert xr.open_dataset(out).attrs["n_samples"] == 4
+    written = xr.load_dataset(out)
+    assert written.attrs["n_samples"] == 4
+    assert_cf_units(written)
+    assert written["C_radial"].attrs["unit_of"] == "(force/length)^2 length^2"
 
 
 def test_ensemble_refuses_mixed_conditions():

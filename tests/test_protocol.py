@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cf_checks import assert_cf_units
 from engine.cell import PeriodicCell
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
@@ -62,6 +63,8 @@ def test_file_has_the_documented_layout(made):
         assert name in ds.attrs, name
     assert ds.sizes["particle"] == N
     assert ds.attrs["Conventions"] == "CF-1.10" and "10.1103/PhysRevB.103.054110" in ds.attrs["references"]
+    assert_cf_units(ds)
+    assert ds["position"].attrs["unit_of"] == "length" and ds["trace_pressure"].attrs["unit_of"] == "force/length"
     deck = ds.attrs["lammps_input"]  # the input deck: the commands that defined the system
     assert "pair_style hertz/mindlin/2d" in deck and "fix hm_drag all viscous" in deck and "\nrun " not in deck
 

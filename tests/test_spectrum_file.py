@@ -7,6 +7,7 @@ import xarray as xr
 
 from analysis.spectrum import hardy_spectrum_direct
 from analysis.spectrum_file import main
+from cf_checks import assert_cf_units
 from formats.spectrum import complex_values
 from test_balance import balanced_network
 
@@ -78,6 +79,9 @@ def test_a_spectrum_file_records_its_packing(tmp_path):
     assert ds.attrs["source_packing"] == str(tmp_path / "p.nc")
     assert ds.attrs["source_packing_sha256"] == hashlib.sha256((tmp_path / "p.nc").read_bytes()).hexdigest()
     assert ds.attrs["Conventions"] == "CF-1.10" and ds["component"].attrs["long_name"]
+    written = xr.load_dataset(tmp_path / "s.nc")
+    assert_cf_units(written)
+    assert written["sigma_k_real"].attrs["unit_of"] == "force/length"
 
 
 def test_results_are_written_atomically_with_the_umask_permissions(tmp_path):

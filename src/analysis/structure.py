@@ -163,7 +163,8 @@ def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap:
         "box_length": (dims2, stacked("box_length"), {"units": "length", "long_name": "cell side"}),
     }
     coords = {
-        "seed": ("seed", [int(ds.attrs["seed"]) for _, ds in packings]),
+        "seed": ("seed", [int(ds.attrs["seed"]) for _, ds in packings],
+                 {"long_name": "seed of the packing (the same seed pairs packings across conditions)"}),
         "state": ("state", labels, {"long_name": "saved state: phi >= its target fraction, or the jammed packing"}),
         "target_packing_fraction": ("state", np.array(targets), {"units": "1", "long_name": "requested fraction "
                                                                  "(NaN: the final packing)"}),

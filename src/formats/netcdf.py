@@ -32,8 +32,9 @@ def temporary_beside(out: Path, suffix: str = ".tmp") -> Path:
 # global attributes of every netCDF file the study writes (CF conventions, section 2.6)
 UNIT_SYSTEM = ("model units of the paper (Sec. II): mass = one disk's mass, length = the unit of the radii "
                "R1 = 0.35, R2 = 0.49, time = the unit that goes with k_n' = 2e6, force = mass length / time^2; "
-               "2D: pressure and stress in force/length. A variable's `units` names these model units; "
-               "pure numbers have units '1'")
+               "2D: pressure and stress in force/length. Every number is a pure number in these units, so its "
+               "CF `units` is '1' (UDUNITS-parsable) and its `unit_of` attribute names the model unit it counts "
+               "(e.g. 'force/length'); pure numbers have units '1' and no unit_of")
 REFERENCES = ("A. Lemaitre, C. Mondal, I. Procaccia, S. Roy, Stress correlations in frictional granular media, "
               "Phys. Rev. B 103, 054110 (2021), doi:10.1103/PhysRevB.103.054110")
 
@@ -54,11 +55,33 @@ def compressed_encoding(dataset) -> dict:
             for name, variable in dataset.data_vars.items() if variable.dtype.kind in "fiu"}
 
 
+def cf_units(dataset: xr.Dataset) -> xr.Dataset:
+    """A copy of ``dataset`` whose ``units`` follow :data:`UNIT_SYSTEM`: a variable whose
+    ``units`` names a model unit (``"length"``, ``"force/length"``, ...) gets ``units = "1"``
+    and ``unit_of`` = that unit; ``"1"`` stays as it is.  Writers name model units; this is
+    the one place that turns them into CF attributes (idempotent)."""
+    out = dataset.copy()
+    for name in list(out.variables):
+        attrs = dict(out[name].attrs)
+        units = attrs.get("units")
+        if units is not None and units != "1":
+            attrs["units"], attrs["unit_of"] = "1", units
+            out[name].attrs = attrs
+    return out
+
+
+def model_unit(variable: xr.DataArray) -> str:
+    """The model unit a variable of a study file counts (its ``unit_of``; "1" for a pure number)."""
+    return variable.attrs.get("unit_of", variable.attrs.get("units", "1"))
+
+
 def write_atomically(dataset: xr.Dataset, path: Path) -> None:
-    """Write a netCDF file (compressed) to a temporary name in its folder and rename it into
-    place, so that a reader (or a resumed workflow) never sees it half-written."""
+    """Write a netCDF file (compressed; units as :func:`cf_units` makes them) to a temporary
+    name in its folder and rename it into place, so that a reader (or a resumed workflow)
+    never sees it half-written."""
     path = Path(path)
     tmp = temporary_beside(path)
+    dataset = cf_units(dataset)
     try:
         dataset.to_netcdf(tmp, engine="netcdf4", encoding=compressed_encoding(dataset))
         os.replace(tmp, path)

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from formats.netcdf import model_unit
+
 from .common import condition_label, open_dataset, plt, save_figure
 
 SIGMA4_SCALE = 3.0  # sigma_4 entries multiplied by 3, as the paper's Figs. 2 and 3 (stated on the colour bar)
@@ -31,6 +33,6 @@ def matrix_figure(ensemble: Path, name: str, title: str, stem: Path) -> None:
             if b == 0:
                 ax.set_ylabel(r"$k_y$ [1/length]", fontsize=7)
     fig.colorbar(image, ax=axes, shrink=0.6,
-                 label=f"C [{ds[name].attrs['units']}] (entries with σ4 × {SIGMA4_SCALE:g}, as the paper)")
+                 label=f"C [{model_unit(ds[name])}] (entries with σ4 × {SIGMA4_SCALE:g}, as the paper)")
     fig.suptitle(f"{title} ({condition_label(ds)}, {ds.attrs['n_samples']} samples)", fontsize=9)
     save_figure(fig, stem)
