@@ -25,4 +25,5 @@ rule packing:
         STUDY_ENV
     shell:
         "{resources.mpi} -n {resources.tasks} python -m engine.simulate --engine-json '{params.engine}' --n-particles {wildcards.n} "
-        "--seed {wildcards.seed} --out {output} --checkpoint-dir {params.checkpoint} > {log} 2>&1"
+        "--seed {wildcards.seed} --out {output} --checkpoint-dir {params.checkpoint} --expect-ranks {resources.tasks} "
+        "> {log} 2>&1"

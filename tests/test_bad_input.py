@@ -125,6 +125,16 @@ def test_cli_arguments_are_refused_up_front_naming_the_argument(tmp_path, capsys
     assert_no_output(tmp_path)
 
 
+def test_a_launch_on_the_wrong_number_of_mpi_ranks_is_refused(tmp_path, capsys):
+    """srun without a matching PMI starts N one-rank copies: each must refuse, not write."""
+    argv = ["--n-particles", "64", "--seed", "1", "--out", str(tmp_path / "p.nc"), "--config", str(FAST)]
+    assert main(argv + ["--expect-ranks", "2"]) == 1
+    assert "--expect-ranks 2: LAMMPS runs on 1 MPI rank(s)" in capsys.readouterr().err
+    assert_no_output(tmp_path)
+    assert main(argv + ["--expect-ranks", "0"]) == 1
+    assert "--expect-ranks 0: must be a positive integer" in capsys.readouterr().err
+
+
 def test_a_folder_as_output_is_refused_before_the_simulation(tmp_path, capsys):
     assert main(["--n-particles", "64", "--seed", "1", "--out", str(tmp_path), "--config", str(FAST)]) == 1
     assert "is a folder, not a file name" in capsys.readouterr().err

@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 WORKFLOW_FILES = ("Snakefile", "rules", "scripts", "config", "docs", "profiles", "envs", "benchmarks")
@@ -187,9 +188,14 @@ def test_slurm_profile_is_accepted(project):
                        "--profile", "profiles/slurm")
     assert "fig1_fields" in result.stdout
     assert "srun -n 4 python -m engine.simulate" in result.stdout
+    assert "--expect-ranks 4" in result.stdout  # the packing refuses a launch that is not one 4-rank world
     packing = result.stdout[result.stdout.index("rule packing:"):]
     packing = packing[:packing.index("Shell command")]
     assert "tasks=4" in packing and "mpi=srun" in packing and "threads:" not in packing  # 1 thread, 4 tasks
+    # Snakemake loads profiles/default as the workflow profile, which would win key by key
+    # over the named profile (e.g. its latency wait): there is none
+    assert not (project / "profiles" / "default").exists()
+    assert yaml.safe_load((project / "profiles" / "slurm" / "config.yaml").read_text())["latency-wait"] >= 60
 
 
 def test_one_figure_needs_only_its_inputs(project):

@@ -51,7 +51,7 @@ def parameters_from_args(config: Path | None, settings: list[str], engine_json: 
 
 def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Path,
                  checkpoint_dir: Path | None = None, verbose: bool = True, start=None,
-                 data_file: Path | None = None) -> None:
+                 data_file: Path | None = None, expect_ranks: int | None = None) -> None:
     """Run the protocol and write the packing file ``out`` (rank 0).
 
     ``start`` (a :class:`~engine.state.DiskState`) replaces the seeded random
@@ -67,6 +67,10 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
     lmp = start_lammps()
     try:
         rank = world_rank(lmp)
+        if expect_ranks is not None and world_size(lmp) != expect_ranks:
+            raise ConfigError(f"--expect-ranks {expect_ranks}: LAMMPS runs on {world_size(lmp)} MPI rank(s); the "
+                              "launcher did not start one MPI world of that size (with srun, check that its "
+                              "--mpi plugin (e.g. pmi2) matches the MPICH of the lammps wheel)")
         if world_size(lmp) == 1:  # ranks may span machines, each with its share
             refuse_if_too_large(n_particles)
         protocol = JammingProtocol(params, n_particles, seed, lmp, checkpoint_dir, verbose=verbose, start=start)
@@ -132,6 +136,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--checkpoint-dir", type=Path)
     parser.add_argument("--write-data", type=Path, help="also a LAMMPS data file of the packing (OVITO reads it)")
+    parser.add_argument("--expect-ranks", type=int, metavar="N",
+                        help="refuse to run unless LAMMPS runs on N MPI ranks (the workflow passes its tasks)")
     parser.add_argument("--quiet", action="store_true")
     args = parser.parse_args(argv)
     try:
@@ -139,10 +145,12 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--n-particles {args.n_particles}: need at least {MIN_PARTICLES} disks")
         if args.seed < 0:
             raise ConfigError(f"--seed {args.seed}: must be a non-negative integer")
+        if args.expect_ranks is not None and args.expect_ranks < 1:
+            raise ConfigError(f"--expect-ranks {args.expect_ranks}: must be a positive integer")
         check_output_path(args.out)
         params = parameters_from_args(args.config, args.set, args.engine_json)
         make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet,
-                     data_file=args.write_data)
+                     data_file=args.write_data, expect_ranks=args.expect_ranks)
     except Exception as error:  # expected failures: one clear line, no traceback, no output file
         if not expected_failure(error):
             raise
