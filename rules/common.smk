@@ -2,8 +2,12 @@
 
 import json
 import math
+import os
+import re
 import sys
 from pathlib import Path
+
+from analysis.figures import FIGURES
 
 # conda environment for --sdm conda (the README's set-up uses .venv instead)
 STUDY_ENV = "../envs/study.yaml"
@@ -21,7 +25,7 @@ wildcard_constraints:
     condition="|".join(CONDITIONS) or "NONE",
     n=r"\d+",
     seed=r"\d+",
-    figure=r"fig\d_\w+|protocol_trace|structure_compression|finite_size",
+    figure="|".join(FIGURES),
 
 
 def missing_roles(names):
@@ -165,5 +169,18 @@ FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]},
 
 
 def figure_code(figure):
-    folder = os.path.join(workflow.basedir, "src", "analysis", "figures")
-    return [os.path.join(folder, f"{figure}.py"), os.path.join(folder, "common.py")]
+    """The figure's module and every module of src/analysis it imports, directly or through
+    another (relative imports): editing any of them redraws the figure, and only the
+    figures that use it."""
+    analysis = Path(workflow.basedir) / "src" / "analysis"
+    todo, modules = [analysis / "figures" / f"{figure}.py"], set()
+    while todo:
+        source = todo.pop()
+        if source in modules:
+            continue
+        modules.add(source)
+        for dots, name in re.findall(r"^\s*from (\.+)(\w+) import", source.read_text(), re.MULTILINE):
+            package = source.parent if len(dots) == 1 else source.parent.parent
+            if (package / f"{name}.py").is_file() and analysis in (package / f"{name}.py").parents:
+                todo.append(package / f"{name}.py")
+    return sorted(str(m) for m in modules)

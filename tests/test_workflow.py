@@ -233,13 +233,21 @@ def test_ci_study_end_to_end(project):
     assert "Nothing to be done" in again.stdout + again.stderr
     # editing one figure's module redraws that figure only (Snakemake compares checksums:
     # touching alone is no edit)
-    module = project / "src" / "analysis" / "figures" / "fig4_off_diagonal.py"
-    module.write_text(module.read_text() + "# edited\n")
-    touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
-    assert "results/figures/fig4_off_diagonal.pdf" in touched.stdout
-    assert re.search(r"^figure +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
-    for rule in ("packing", "spectrum", "ensemble", "claims"):
-        assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
+    figures = project / "src" / "analysis" / "figures"
+    for edited, redrawn in (("fig4_off_diagonal", {"fig4_off_diagonal"}),
+                            # a helper module: the figures that import it, and only those
+                            ("matrices", {"fig2_cartesian_matrix", "fig3_radial_matrix"})):
+        module = figures / f"{edited}.py"
+        original = module.read_text()
+        module.write_text(original + "# edited\n")
+        try:
+            touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
+        finally:
+            module.write_text(original)
+        assert set(re.findall(r"results/figures/(\w+)\.pdf", touched.stdout)) == redrawn, touched.stdout[-2000:]
+        assert re.search(rf"^figure +{len(redrawn)}$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
+        for rule in ("packing", "spectrum", "ensemble", "claims"):
+            assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
     # the report
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
     assert (project / "results" / "report.html").stat().st_size > 10000
