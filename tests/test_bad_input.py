@@ -174,9 +174,21 @@ def test_the_spectrum_cli_refuses_a_bad_n_max(tmp_path, capsys):
     from analysis.spectrum_file import main as spectrum_main
 
     with pytest.raises(SystemExit) as stop:
-        spectrum_main([str(tmp_path / "p.nc"), str(tmp_path / "s.nc"), "--n-max", "0"])
+        spectrum_main([str(tmp_path / "p.nc"), str(tmp_path / "s.nc"), "--n-max", "0", "--tolerance", "1e-12"])
     assert stop.value.code == 2 and "--n-max 0: must be at least 1" in capsys.readouterr().err
     assert_no_output(tmp_path)
+
+
+def test_the_spectrum_cli_refuses_a_missing_packing_or_a_folder_as_output_up_front(tmp_path, capsys):
+    from analysis.spectrum_file import main as spectrum_main
+
+    with pytest.raises(SystemExit):
+        spectrum_main([str(tmp_path / "p.nc"), str(tmp_path / "s.nc"), "--n-max", "4", "--tolerance", "1e-12"])
+    assert f"packing {tmp_path / 'p.nc'}: no such file" in capsys.readouterr().err
+    (tmp_path / "p.nc").write_bytes(b"")  # exists: the output is checked before the file is read
+    with pytest.raises(SystemExit):
+        spectrum_main([str(tmp_path / "p.nc"), str(tmp_path), "--n-max", "4", "--tolerance", "1e-12"])
+    assert f"out {tmp_path}: is a folder, not a file name" in capsys.readouterr().err
 
 
 def test_the_engine_defaults_are_config_engine_yaml():

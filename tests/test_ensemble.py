@@ -45,7 +45,7 @@ def test_ensemble_cli_writes_the_file(tmp_path):
         ds.to_netcdf(paths[-1])
     out = tmp_path / "ensemble.nc"
     assert main([*map(str, paths), "--out", str(out), "--nu-window", "0.3", "3.5", "--eta-window", "1", "4",
-                 "--resamples", "50"]) == 0
+                 "--n-radii", "16", "--confidence", "0.95", "--resamples", "50"]) == 0
     written = xr.load_dataset(out)
     assert written.attrs["n_samples"] == 4
     assert_cf_units(written)
@@ -67,6 +67,40 @@ def test_an_ensemble_of_few_samples_warns(tmp_path, capsys):
         paths.append(tmp_path / f"s{i}.nc")
         ds.to_netcdf(paths[-1])
     status = ensemble_main([*map(str, paths), "--out", str(tmp_path / "e.nc"), "--nu-shells", "1", "3",
-                            "--eta-window-fraction", "0.1", "0.25", "--resamples", "20"])
+                            "--eta-window-fraction", "0.1", "0.25", "--n-radii", "16", "--confidence", "0.95",
+                            "--resamples", "20"])
     err = capsys.readouterr().err
     assert status == 0 and "2 samples: bootstrap intervals over so few samples are unreliable" in err
+
+
+@pytest.mark.parametrize("change,message", [
+    (("--confidence", "1.5"), "--confidence 1.5: must lie in (0, 1)"),
+    (("--resamples", "0"), "--resamples 0: need at least 10"),
+    (("--nu-shells", "4", "2"), "--nu-shells 4 2: need 1 <= first < second"),
+    (("--nu-shells", "0", "3"), "--nu-shells 0 3: need 1 <= first < second"),
+    (("--eta-window-fraction", "-1", "0.2"), "--eta-window-fraction -1 0.2: need 0 < first < second <= 0.5"),
+    (("--n-radii", "2"), "--n-radii 2: need at least 4"),
+])
+def test_ensemble_arguments_are_refused_before_reading_a_spectrum(tmp_path, capsys, change, message):
+    """Each bad value stops the command line with its argument named; the spectrum files do
+    not even exist, so nothing was read."""
+    values = {"--nu-shells": ["1", "3"], "--eta-window-fraction": ["0.1", "0.25"], "--n-radii": ["16"],
+              "--confidence": ["0.95"], "--resamples": ["50"]}
+    values[change[0]] = list(change[1:])
+    argv = ["missing1.nc", "missing2.nc", "--out", str(tmp_path / "e.nc")]
+    argv += [item for key, value in values.items() for item in (key, *value)]
+    with pytest.raises(SystemExit) as stop:
+        main(argv)
+    assert stop.value.code == 2 and message in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
+
+
+def test_an_ensemble_of_one_spectrum_or_into_a_folder_is_refused(tmp_path, capsys):
+    common = ["--nu-shells", "1", "3", "--eta-window-fraction", "0.1", "0.25", "--n-radii", "16",
+              "--confidence", "0.95", "--resamples", "50"]
+    with pytest.raises(SystemExit):
+        main(["one.nc", "--out", str(tmp_path / "e.nc"), *common])
+    assert "1 spectrum file(s): an ensemble needs at least 2 samples" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["a.nc", "b.nc", "--out", str(tmp_path), *common])
+    assert f"--out {tmp_path}: is a folder, not a file name" in capsys.readouterr().err

@@ -28,7 +28,7 @@ def test_spectrum_file_layout_and_values(tmp_path):
     net = balanced_network(2)
     packing = packing_file(tmp_path / "packing.nc", net)
     out = tmp_path / "spectrum.nc"
-    assert main([str(packing), str(out), "--n-max", "6"]) == 0
+    assert main([str(packing), str(out), "--n-max", "6", "--tolerance", "1e-12"]) == 0
     ds = xr.open_dataset(out)
     assert ds["sigma_k_real"].dims == ("component", "kx", "ky")
     assert list(ds["component"].values) == ["sigma1", "sigma2", "sigma3", "sigma4"]
@@ -49,7 +49,7 @@ def test_bad_packing_gives_an_error_and_no_file(tmp_path, capsys):
     bad = type(net)(net.positions, net.contact_i, net.contact_j, net.branch, force, net.box_length)
     packing = packing_file(tmp_path / "packing.nc", bad)
     out = tmp_path / "spectrum.nc"
-    assert main([str(packing), str(out), "--n-max", "4"]) == 1
+    assert main([str(packing), str(out), "--n-max", "4", "--tolerance", "1e-12"]) == 1
     assert "force has NaN" in capsys.readouterr().err
     assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["packing.nc"]
 
@@ -75,7 +75,7 @@ def test_a_spectrum_file_records_its_packing(tmp_path):
          "force": (("contact", "xy"), np.array([[-1.0, 0.1], [0.2, 0.8]]))},
         attrs={"box_length_x": box, "box_length_y": box, "mu": 1.0, "model": "A", "protocol": "standard", "seed": 1})
     write_atomically(packing, tmp_path / "p.nc")
-    ds = make_spectrum_file(tmp_path / "p.nc", tmp_path / "s.nc", 4, method="direct")
+    ds = make_spectrum_file(tmp_path / "p.nc", tmp_path / "s.nc", 4, 0.0, method="direct")
     assert ds.attrs["source_packing"] == str(tmp_path / "p.nc")
     assert ds.attrs["source_packing_sha256"] == hashlib.sha256((tmp_path / "p.nc").read_bytes()).hexdigest()
     assert ds.attrs["Conventions"] == "CF-1.10" and ds["component"].attrs["long_name"]

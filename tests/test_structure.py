@@ -132,3 +132,13 @@ def test_the_structure_row_pairs_seeds_at_the_same_packing_fraction(tmp_path):
     b["packing_fraction"][0, 1] = 0.71  # one pair compressed differently: left out
     b.to_netcdf(tmp_path / "b2.nc")
     assert "6 seed pairs" in structure_verdict(tmp_path / "a.nc", tmp_path / "b2.nc", (1, 3), 0.95, 200).statistic
+
+
+def test_the_structure_cli_refuses_bad_arguments_naming_them(tmp_path, capsys):
+    from analysis.structure import main
+
+    with pytest.raises(SystemExit) as stop:
+        main([str(tmp_path / "a.nc"), "--out", str(tmp_path / "s.nc"), "--n-shell", "0", "--gap", "-0.1"])
+    err = capsys.readouterr().err
+    assert stop.value.code == 2 and "--n-shell 0: must be at least 1" in err and "--gap -0.1: must be > 0" in err
+    assert f"packing {tmp_path / 'a.nc'}: no such file" in err and not list(tmp_path.iterdir())

@@ -50,14 +50,16 @@ import xarray as xr
 from formats.netcdf import netcdf_global_attributes, write_atomically
 from formats.spectrum import COMPONENTS, complex_values
 
-from .cli import run_reporting_bad_input
+from .cli import increasing_range, refuse, run_reporting_bad_input, writable_output
 from .correlations import block_average, correlation_matrices
 from .fits import Exponent, bootstrap_exponent, grid_model_exponent, log_slope, percentile_interval
 from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
-from .windows import FitWindows
+from .windows import radius_window, shell_window, variance_radii
 
 FEW_SAMPLES = 5  # below this a percentile bootstrap over samples says little
+MIN_RESAMPLES = 10  # config/schema.yaml analysis.resamples minimum
+MIN_RADII_EVALUATED = 4  # config/schema.yaml analysis.radii minimum
 STRESS2 = "(force/length)^2 length^2"  # C = A <sigma sigma*>: stress^2 x area
 
 
@@ -208,6 +210,28 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
+def argument_problems(args: argparse.Namespace) -> list[str]:
+    """What is wrong with the command line's values (each naming its argument), checked
+    before any spectrum is read; the limits are config/schema.yaml's."""
+    problems = []
+    if len(args.spectra) < 2:
+        problems.append(f"{len(args.spectra)} spectrum file(s): an ensemble needs at least 2 samples")
+    problems += increasing_range("--nu-shells", args.nu_shells, low=1, low_included=True)
+    problems += increasing_range("--nu-window", args.nu_window)
+    problems += increasing_range("--torque-window", args.torque_window)
+    problems += increasing_range("--eta-window", args.eta_window)
+    problems += increasing_range("--eta-window-fraction", args.eta_window_fraction, high=0.5)
+    if args.radii is not None and min(args.radii) <= 0:
+        problems.append(f"--radii {' '.join(map(str, args.radii))}: every radius must be > 0")
+    if args.n_radii is not None and args.n_radii < MIN_RADII_EVALUATED:
+        problems.append(f"--n-radii {args.n_radii}: need at least {MIN_RADII_EVALUATED}")
+    if not 0 < args.confidence < 1:
+        problems.append(f"--confidence {args.confidence:g}: must lie in (0, 1)")
+    if args.resamples < MIN_RESAMPLES:
+        problems.append(f"--resamples {args.resamples}: need at least {MIN_RESAMPLES}")
+    return problems + writable_output("--out", args.out)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("spectra", type=Path, nargs="+")
@@ -219,13 +243,14 @@ def main(argv: list[str] | None = None) -> int:
     eta.add_argument("--eta-window-fraction", type=float, nargs=2, metavar=("F_LO", "F_HI"), help="R / L")
     eta.add_argument("--eta-window", type=float, nargs=2, metavar=("R_LO", "R_HI"), help="[length]")
     parser.add_argument("--torque-window", type=float, nargs=2, metavar=("K_LO", "K_HI"))
-    radii = parser.add_mutually_exclusive_group()
+    radii = parser.add_mutually_exclusive_group(required=True)
     radii.add_argument("--radii", type=float, nargs="+", help="circle radii for V_P [length]")
-    radii.add_argument("--n-radii", type=int, default=16,
-                       help="this many radii, log-spaced from min(1, R_lo) to max(L/4, R_hi) (default 16)")
-    parser.add_argument("--confidence", type=float, default=0.95)
-    parser.add_argument("--resamples", type=int, default=1000)
+    radii.add_argument("--n-radii", type=int,
+                       help="this many radii, log-spaced from min(1, R_lo) to max(L/4, R_hi) (config analysis.radii)")
+    parser.add_argument("--confidence", type=float, required=True, help="of the intervals (config analysis.confidence)")
+    parser.add_argument("--resamples", type=int, required=True, help="bootstrap resamples (config analysis.resamples)")
     args = parser.parse_args(argv)
+    refuse(parser, argument_problems(args))
 
     def step() -> None:
         spectra = []
@@ -233,16 +258,9 @@ def main(argv: list[str] | None = None) -> int:
             with xr.open_dataset(path, engine="netcdf4") as ds:
                 spectra.append(ds.load())
         length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
-        windows = FitWindows(tuple(args.nu_shells or (1, 2)), tuple(args.eta_window_fraction or (0.1, 0.2)),
-                             args.n_radii)
-        nu_window = windows.nu_window(length) if args.nu_shells else tuple(args.nu_window)
-        eta_window = windows.eta_window(length) if args.eta_window_fraction else tuple(args.eta_window)
-        if args.radii:
-            radii_values = np.array(args.radii)
-        elif args.eta_window_fraction:
-            radii_values = windows.radii(length)
-        else:
-            radii_values = np.geomspace(min(1.0, eta_window[0]), max(length / 4, eta_window[1]), args.n_radii)
+        nu_window = shell_window(args.nu_shells, length) if args.nu_shells else tuple(args.nu_window)
+        eta_window = radius_window(args.eta_window_fraction, length) if args.eta_window_fraction else tuple(args.eta_window)
+        radii_values = np.array(args.radii) if args.radii else variance_radii(eta_window, length, args.n_radii)
         result = ensemble_dataset(spectra, nu_window, eta_window,
                                   tuple(args.torque_window) if args.torque_window else None,
                                   radii_values, args.confidence, args.resamples)

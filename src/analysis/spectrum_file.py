@@ -20,7 +20,7 @@ from formats.netcdf import write_atomically
 from formats.spectrum import Spectrum, spectrum_dataset
 
 from .balance import balance_residuals
-from .cli import run_reporting_bad_input
+from .cli import refuse, run_reporting_bad_input, writable_output
 from .network import network_from_dataset
 from .spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 
@@ -34,7 +34,9 @@ def checked_spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, 
                              "radial_34_residual": residuals.radial_34})
 
 
-def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float = 1e-12, method: str = "nufft") -> xr.Dataset:
+def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float, method: str = "nufft") -> xr.Dataset:
+    """Compute the Hardy spectrum of ``packing`` up to shell ``n_max`` (NUFFT at relative
+    ``tolerance``, or the direct sum), check its balance identities and write ``out``."""
     with xr.open_dataset(packing, engine="netcdf4") as raw:
         ds = raw.load()
     network = network_from_dataset(ds)
@@ -57,13 +59,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("packing", type=Path)
     parser.add_argument("out", type=Path)
     parser.add_argument("--n-max", type=int, required=True)
-    parser.add_argument("--tolerance", type=float, default=1e-12)
+    parser.add_argument("--tolerance", type=float, required=True,
+                        help="NUFFT relative tolerance (config analysis.tolerance; unused with --method direct)")
     parser.add_argument("--method", choices=("nufft", "direct"), default="nufft")
     args = parser.parse_args(argv)
     if args.n_max < 1:
         parser.error(f"--n-max {args.n_max}: must be at least 1")
     if not 0 < args.tolerance < 1:
         parser.error(f"--tolerance {args.tolerance}: must lie in (0, 1)")
+    if not args.packing.is_file():
+        parser.error(f"packing {args.packing}: no such file")
+    refuse(parser, writable_output("out", args.out))  # before the spectrum is computed
 
     def step() -> None:
         start = time.perf_counter()

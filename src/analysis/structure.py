@@ -38,7 +38,7 @@ from engine.cell import PeriodicCell
 from formats.netcdf import netcdf_global_attributes, write_atomically
 from formats.packing import read_packing, read_structure
 
-from .cli import run_reporting_bad_input
+from .cli import refuse, run_reporting_bad_input, writable_output
 from .correlations import shell_index
 
 JAMMED = "jammed"  # the label of the final packing among the states
@@ -186,6 +186,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--gap", type=float, required=True,
                         help="near contact: |r_ij| - R_i - R_j below gap (R_i + R_j)")
     args = parser.parse_args(argv)
+    problems = [f"packing {path}: no such file" for path in args.packings if not path.is_file()]
+    if args.n_shell < 1:
+        problems.append(f"--n-shell {args.n_shell}: must be at least 1")
+    if not args.gap > 0:
+        problems.append(f"--gap {args.gap:g}: must be > 0")
+    refuse(parser, problems + writable_output("--out", args.out))
 
     def step() -> None:
         result = structure_dataset([(str(path), read_packing(path)) for path in args.packings], args.n_shell,

@@ -20,6 +20,22 @@ MIN_SHELLS = 2  # a slope needs two shells
 MIN_RADII = 3  # and V_P at least three radii inside its window
 
 
+def shell_window(shells: tuple[int, int], box_length: float) -> tuple[float, float]:
+    """[k_lo, k_hi] in 1/length holding exactly the shells lo..hi (k = 2 pi n / L)."""
+    lo, hi = shells
+    return (2 * math.pi * (lo - 0.5) / box_length, 2 * math.pi * (hi + 0.5) / box_length)
+
+
+def radius_window(fraction: tuple[float, float], box_length: float) -> tuple[float, float]:
+    """[R_lo, R_hi] in length from R / L."""
+    return (fraction[0] * box_length, fraction[1] * box_length)
+
+
+def variance_radii(window: tuple[float, float], box_length: float, n_radii: int) -> np.ndarray:
+    """The radii at which V_P is evaluated: log-spaced from min(1, R_lo) to max(L/4, R_hi)."""
+    return np.geomspace(min(1.0, window[0]), max(box_length / 4, window[1]), n_radii)
+
+
 @dataclass(frozen=True)
 class FitWindows:
     nu_shells: tuple[int, int]  # first and last shell of the nu fit (inclusive)
@@ -27,17 +43,13 @@ class FitWindows:
     n_radii: int  # radii at which V_P is evaluated
 
     def nu_window(self, box_length: float) -> tuple[float, float]:
-        """[k_lo, k_hi] in 1/length holding exactly the shells lo..hi."""
-        lo, hi = self.nu_shells
-        return (2 * math.pi * (lo - 0.5) / box_length, 2 * math.pi * (hi + 0.5) / box_length)
+        return shell_window(self.nu_shells, box_length)
 
     def eta_window(self, box_length: float) -> tuple[float, float]:
-        """[R_lo, R_hi] in length."""
-        return (self.eta_fraction[0] * box_length, self.eta_fraction[1] * box_length)
+        return radius_window(self.eta_fraction, box_length)
 
     def radii(self, box_length: float) -> np.ndarray:
-        lo, hi = self.eta_window(box_length)
-        return np.geomspace(min(1.0, lo), max(box_length / 4, hi), self.n_radii)
+        return variance_radii(self.eta_window(box_length), box_length, self.n_radii)
 
 
 def window_problems(windows: FitWindows, n_max: int, box_length: float) -> list[str]:

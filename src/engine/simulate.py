@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import shutil
 import sys
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from formats.netcdf import check_output_path
 
 from .params import ConfigError, EngineParameters, engine_parameters
 
@@ -101,20 +102,6 @@ def make_packing(params: EngineParameters, n_particles: int, seed: int, out: Pat
 MIN_PARTICLES = 16  # the schema's smallest N: a cell of fewer disks is under ~3 diameters wide
 
 
-def check_output_path(out: Path) -> None:
-    """Refuse, before any simulation, an output that cannot be written."""
-    out = Path(out)
-    if out.is_dir():
-        raise ConfigError(f"--out {out}: is a folder, not a file name")
-    folder = out.parent
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise ConfigError(f"--out {out}: cannot create its folder ({error.strerror})") from None
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise ConfigError(f"--out {out}: its folder {folder} is not writable")
-
-
 def expected_failure(error: BaseException) -> bool:
     """Errors the engine reports in one line (bad input, refusals, LAMMPS's or the plugin's
     own messages); anything else is a bug and keeps its traceback."""
@@ -147,7 +134,7 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--seed {args.seed}: must be a non-negative integer")
         if args.expect_ranks is not None and args.expect_ranks < 1:
             raise ConfigError(f"--expect-ranks {args.expect_ranks}: must be a positive integer")
-        check_output_path(args.out)
+        check_output_path(args.out)  # formats.netcdf: before any simulation
         params = parameters_from_args(args.config, args.set, args.engine_json)
         make_packing(params, args.n_particles, args.seed, args.out, args.checkpoint_dir, verbose=not args.quiet,
                      data_file=args.write_data, expect_ranks=args.expect_ranks)

@@ -19,6 +19,21 @@ def _umask() -> int:
     return mask
 
 
+def check_output_path(out: Path, argument: str = "--out") -> None:
+    """Refuse, before any work, an output file that cannot be written (a folder, a folder
+    that cannot be made, or one without write permission); the message names ``argument``."""
+    out = Path(out)
+    if out.is_dir():
+        raise ValueError(f"{argument} {out}: is a folder, not a file name")
+    folder = out.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ValueError(f"{argument} {out}: cannot create its folder ({error.strerror})") from None
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise ValueError(f"{argument} {out}: its folder {folder} is not writable")
+
+
 def temporary_beside(out: Path, suffix: str = ".tmp") -> Path:
     """An empty temporary file next to ``out`` (its folder created), mode 0666 & ~umask."""
     out = Path(out)
