@@ -27,6 +27,12 @@ if not workflow.overwrite_configfiles:
     configfile: os.path.join(workflow.basedir, "config", "config.yaml")
 
 
+# `--config sizes=[128,256]` gives the items as strings: read them as the integers they spell
+if isinstance(config.get("sizes"), list):
+    config["sizes"] = [int(n) if isinstance(n, str) and n.strip().isdigit() else n for n in config["sizes"]]
+# the figure roles the config itself sets (before the schema fills the defaults): each must
+# name a condition (rules/common.smk)
+USER_FIGURE_ROLES = dict(config.get("figures") or {})
 validate(config, os.path.join(workflow.basedir, "config", "schema.yaml"))
 
 include: "rules/common.smk"
@@ -41,8 +47,13 @@ localrules:
     figure,
     packings_table,
     exponents_table,
-    claims,
     provenance,
+
+
+if not MISSING_ROLES:
+
+    localrules:
+        claims,
 
 
 rule all:
@@ -56,7 +67,9 @@ rule all:
 
 
 # ./study.sh benchmarks (after `all`: it times the whole study); read only when a
-# benchmark target is on the command line (its settings are parsed only then)
-if any("benchmark" in argument for argument in sys.argv[1:]):
+# benchmark target is on the command line (its settings are parsed only then): the
+# target `benchmarks` or a file of {results}/benchmarks/ other than the study's own rule
+# timings ({results}/benchmarks/rules/)
+if asks_for_a_benchmark(sys.argv[1:]):
 
     include: "rules/benchmarks.smk"

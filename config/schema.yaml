@@ -24,6 +24,7 @@ properties:
     description: numbers of disks N (even)
     type: array
     minItems: 1
+    uniqueItems: true
     items: {type: integer, minimum: 16, multipleOf: 2}
   samples:
     description: packings per condition and size (seeds 1..samples)
@@ -37,7 +38,7 @@ properties:
   results:
     description: "folder of every output of the study (packings, spectra, ensembles, tables, figures, logs), relative to the workflow folder: results for a run of one's own, results/reference for the committed reference study"
     type: string
-    pattern: "^results(/[A-Za-z0-9_.-]+)*$"
+    pattern: "^results(/(?!\\.\\.?(/|$))[A-Za-z0-9_.-]+)*$"   # under results/, no '.' or '..' component
     default: results
   benchmarks_config:
     description: settings of the benchmark target (`benchmarks`), relative to the workflow folder

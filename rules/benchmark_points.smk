@@ -5,7 +5,7 @@ import yaml
 
 with open(os.path.join(workflow.basedir, config["benchmarks_config"])) as handle:
     BENCH = yaml.safe_load(handle)
-BENCH_DIR = "results/benchmarks"
+BENCH_DIR = f"{RESULTS}/benchmarks"  # beside the study's own rule timings (benchmarks/rules/)
 
 
 # the study's engine settings for the benchmark condition (engine.yaml fills the rest)

@@ -90,6 +90,19 @@ def condition_engine(condition):
     return workflow_engine(config["engine"] | {"mu": c["mu"], "model": c["model"], "protocol": c["protocol"]})
 
 
+def check_conditions_and_roles():
+    """Condition names are unique, and a figure role the config sets names a condition
+    (a role left at its default may miss: that figure is skipped, with a message)."""
+    names = [c["name"] for c in config["conditions"]]
+    repeated = sorted({name for name in names if names.count(name) > 1})
+    if repeated:
+        raise ValueError(f"config conditions: the name {repeated[0]!r} is given to more than one condition")
+    for role_name, condition in USER_FIGURE_ROLES.items():
+        if condition not in CONDITIONS:
+            raise ValueError(f"config figures.{role_name} = {condition!r} is not one of the conditions "
+                             f"{sorted(CONDITIONS)}")
+
+
 def check_engine_section():
     per_condition = sorted(set(config["engine"]) & {"mu", "model", "protocol"})
     if per_condition:
@@ -108,6 +121,7 @@ def check_fit_windows():
             raise ValueError(f"config (N = {n}): " + "; ".join(problems))
 
 
+check_conditions_and_roles()
 check_engine_section()
 ENGINE = {name: condition_engine(name) for name in CONDITIONS}
 
@@ -184,3 +198,11 @@ def figure_code(figure):
             if (package / f"{name}.py").is_file() and analysis in (package / f"{name}.py").parents:
                 todo.append(package / f"{name}.py")
     return sorted(str(m) for m in modules)
+
+
+def asks_for_a_benchmark(arguments):
+    """Whether the command line names the target `benchmarks` or a file of
+    {results}/benchmarks/ other than the study's own rule timings (benchmarks/rules/)."""
+    folder, own = f"{RESULTS}/benchmarks/", f"{RESULTS}/benchmarks/rules/"
+    return any(a == "benchmarks" or (a.startswith(folder) and not a.startswith(own))
+               for a in arguments if not a.startswith("-"))

@@ -178,6 +178,7 @@ def test_a_one_condition_sweep_skips_what_it_cannot_draw(project):
     result = snakemake(project, "-n", "--configfile", "one_condition.yaml")
     output = result.stdout + result.stderr
     assert "skipping fig5_pressure_torque" in output and "skipping claims.md" in output
+    assert "localrules directive specifies rules that are not present" not in output
     assert "results/figures/fig6_variance_frictional.pdf" in output  # what it can draw it draws
 
 
@@ -209,6 +210,8 @@ def test_one_figure_needs_only_its_inputs(project):
     ("conditions: [{name: x, mu: -1, model: A, protocol: standard}]", "mu"),
     ("conditions: [{name: x, mu: 1, model: C, protocol: standard}]", "model"),
     ("sizes: [63]", "sizes"),
+    ("sizes: [64, 64]", "sizes"),  # one size twice: a finite-size fit of one size
+    ("results: results/../../etc", "results"),  # outputs outside results/
     ("colour: red", "colour"),
 ])
 def test_bad_config_fails_before_any_job(project, change, key):
@@ -219,6 +222,25 @@ def test_bad_config_fails_before_any_job(project, change, key):
     output = result.stdout + result.stderr
     assert key in output and "validat" in output.lower()
     assert not (project / "results").exists()
+
+
+@pytest.mark.parametrize("change,message", [
+    ("conditions: [{name: x, mu: 1, model: A, protocol: standard}, {name: x, mu: 0, model: A, protocol: standard}]",
+     "config conditions: the name 'x' is given to more than one condition"),
+    ("figures: {frictional: frictionalA}", "config figures.frictional = 'frictionalA' is not one of the conditions"),
+])
+def test_a_config_the_schema_cannot_judge_fails_before_any_job_naming_the_key(project, change, message):
+    bad = project / "bad.yaml"
+    bad.write_text((project / "config" / "ci.yaml").read_text() + f"\n{change}\n")
+    result = snakemake(project, "-n", "--configfile", "bad.yaml", check=False)
+    assert result.returncode != 0 and message in result.stdout + result.stderr
+    assert not (project / "results").exists()
+
+
+def test_sizes_on_the_command_line_are_read_as_integers(project):
+    """Snakemake hands `--config sizes=[64,128]` over as strings; the workflow reads them as N."""
+    result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--config", "sizes=[64,128]")
+    assert "results/packings/frictional_A/N128/seed1.nc" in result.stdout
 
 
 def test_ci_study_end_to_end(project):
