@@ -150,7 +150,7 @@ def test_jobs_run_without_the_venv_on_the_path(project):
 def test_the_conda_env_holds_the_projects_dependencies():
     """envs/study.yaml cannot install the project by path (Snakemake builds it from a copy):
     it lists pyproject.toml's dependencies, exactly, and its post-deploy script installs
-    the project from the folder Snakemake runs in."""
+    the project from the project's real folder, wherever Snakemake was started."""
     import tomllib
 
     import yaml
@@ -161,7 +161,27 @@ def test_the_conda_env_holds_the_projects_dependencies():
     assert sorted(pip) == sorted(d.split("#")[0].strip() for d in project["dependencies"])
     assert not any(item.startswith("-e") or ".." in item for item in pip)
     post_deploy = ROOT / "envs" / "study.post-deploy.sh"
-    assert os.access(post_deploy, os.X_OK) and "pip install --no-deps -e ." in post_deploy.read_text()
+    assert os.access(post_deploy, os.X_OK)
+
+
+def test_the_post_deploy_script_installs_the_project_from_its_real_path(tmp_path):
+    """Snakemake (deployment/conda.py) runs `<shebang interpreter> <workflow>/envs/study.post-deploy.sh`
+    (the env file's path with .yaml -> .post-deploy.sh) inside the env, from the folder it
+    was started in. Run it the same way from another folder, with a `python` that records
+    what it is asked to do."""
+    fake = tmp_path / "bin"
+    fake.mkdir()
+    record = tmp_path / "python_args"
+    (fake / "python").write_text(f'#!/bin/sh\necho "$@" > {record}\n')
+    (fake / "python").chmod(0o755)
+    elsewhere = tmp_path / "run_folder"
+    elsewhere.mkdir()
+    env_file = ROOT / "envs" / "study.yaml"
+    deploy = env_file.with_suffix(".post-deploy.sh")
+    interpreter = deploy.read_text().splitlines()[0][2:].strip().split()
+    subprocess.run([*interpreter, str(deploy)], cwd=elsewhere, check=True,
+                   env={**os.environ, "PATH": f"{fake}{os.pathsep}{os.environ['PATH']}"})
+    assert record.read_text().split() == ["-m", "pip", "install", "--no-deps", "-e", str(ROOT)]
 
 
 def test_lint_is_clean(project):
