@@ -10,8 +10,8 @@ Run by rules/benchmarks.smk (``snakemake`` object).
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
+from formats.packing import read_packing
 from formats.tables import write_csv
 
 COLUMNS = ["n_particles", "ranks", "wall_s", "goal_s", "wall_over_goal", "md_steps", "atom_steps_per_s", "cycles",
@@ -20,11 +20,11 @@ COLUMNS = ["n_particles", "ranks", "wall_s", "goal_s", "wall_over_goal", "md_ste
 
 
 def paper_scale_row(path: Path, ranks: int, goal: float) -> dict:
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        a, kind = dict(ds.attrs), ds["trace_kind"].values.astype(str)
-        steps, pressure = ds["trace_md_steps"].values, ds["trace_pressure"].values
-        dt = ds["trace_timestep"].values
-        n, contacts = int(a["n_particles"]), ds.sizes["contact"]
+    ds = read_packing(path)
+    a, kind = dict(ds.attrs), ds["trace_kind"].values.astype(str)
+    steps, pressure = ds["trace_md_steps"].values, ds["trace_pressure"].values
+    dt = ds["trace_timestep"].values
+    n, contacts = int(a["n_particles"]), ds.sizes["contact"]
     first_jammed = int(np.argmax(pressure > float(a["engine_jamming_pressure"])))
     final = kind == "final"
     return {

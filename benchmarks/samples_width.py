@@ -17,6 +17,7 @@ import xarray as xr
 
 from analysis.ensemble import ensemble_dataset
 from analysis.windows import FitWindows
+from formats.spectrum import read_spectrum_file
 from formats.tables import write_csv
 
 COLUMNS = ["n_particles", "samples", "subsets", "nu_width", "nu_spread", "eta_width", "eta_spread",
@@ -24,7 +25,7 @@ COLUMNS = ["n_particles", "samples", "subsets", "nu_width", "nu_spread", "eta_wi
 
 
 def widths(spectra: list[xr.Dataset], counts: list[int], subsets: int, resamples: int,
-           windows: FitWindows) -> list[dict]:
+           windows: FitWindows, confidence: float) -> list[dict]:
     rng = np.random.default_rng(1)
     length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
     r = windows.radii(length)
@@ -38,7 +39,7 @@ def widths(spectra: list[xr.Dataset], counts: list[int], subsets: int, resamples
         for _ in range(draws):
             pick = rng.choice(len(spectra), size=count, replace=False)
             a = ensemble_dataset([spectra[i] for i in pick], tuple(nu_window), tuple(eta_window), radii=r,
-                                 resamples=resamples).attrs
+                                 confidence=confidence, resamples=resamples).attrs
             fits.append((a["nu"], a["nu_high"] - a["nu_low"], a["eta"], a["eta_high"] - a["eta_low"]))
         f = np.array(fits)
         rows.append({"n_particles": int(spectra[0].attrs["n_particles"]), "samples": count, "subsets": draws,
@@ -49,13 +50,10 @@ def widths(spectra: list[xr.Dataset], counts: list[int], subsets: int, resamples
 
 
 def main(snakemake) -> None:
-    spectra = []
-    for path in snakemake.input.spectra:
-        with xr.open_dataset(path, engine="netcdf4") as ds:
-            spectra.append(ds.load())
+    spectra = [read_spectrum_file(path) for path in snakemake.input.spectra]
     p = snakemake.params
     rows = widths(spectra, list(p.counts) + [len(spectra)], p.subsets, p.resamples,
-                  FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii))
+                  FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii), p.confidence)
     unique = {row["samples"]: row for row in rows}  # the full set may repeat a count
     write_csv(list(unique.values()), COLUMNS, Path(snakemake.output[0]))
 

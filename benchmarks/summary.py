@@ -7,11 +7,10 @@ Run by rules/benchmarks.smk (``snakemake`` object).
 """
 
 
-import csv
 import json
 from pathlib import Path
 
-from formats.tables import write_text
+from formats.tables import read_csv, write_text
 
 SECTIONS = [  # (title, csv name, columns; None = all)
     ("Timestep (physical protocol fixed; reference: the smallest dt)", "timestep.csv",
@@ -63,8 +62,7 @@ def fmt(value: str) -> str:
 
 
 def table(path: Path, columns: list[str] | None) -> list[str]:
-    with open(path) as handle:
-        rows = list(csv.DictReader(handle))
+    rows = read_csv(path)
     if not rows:
         return ["(empty)"]
     columns = columns or list(rows[0])

@@ -29,10 +29,10 @@ import json
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from analysis.ensemble import ensemble_dataset
 from analysis.windows import FitWindows
+from formats.spectrum import read_spectrum_file
 from formats.tables import save_figure, write_csv
 
 COLUMNS = [
@@ -65,17 +65,17 @@ def load_records(paths: list[Path]) -> list[dict]:
     return records
 
 
-def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows) -> dict:
+SWEEP_RESAMPLES = 400  # bootstrap resamples of a point's nu and eta: enough for intervals to ~5 %
+
+
+def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows, confidence: float) -> dict:
     """Low-k C_ring_11, off-diagonal spread, nu and eta from the spectra of ``records``."""
-    spectra = []
-    for r in records:
-        with xr.open_dataset(r["folder"] / r["spectrum"], engine="netcdf4") as ds:
-            spectra.append(ds.load())
+    spectra = [read_spectrum_file(r["folder"] / r["spectrum"]) for r in records]
     if len(spectra) < 3:
         return {}
     length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
     ens = ensemble_dataset(spectra, windows.nu_window(length), windows.eta_window(length),
-                           radii=windows.radii(length), resamples=400)
+                           radii=windows.radii(length), confidence=confidence, resamples=SWEEP_RESAMPLES)
     c, e = ens["C_radial_shell"].values, ens["C_radial_shell_error"].values
     low = slice(0, low_k_shells)
     off = np.array([c[0, 2, 0], c[0, 3, 0], c[1, 2, 0], c[1, 3, 0]]).real
@@ -109,7 +109,7 @@ def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     for key in ("max_force_residual", "max_torque_residual", "divergence_residual", "radial_12_residual",
                 "radial_34_residual"):
         row[key] = float(np.max([r[key] for r in ok]))
-    row.update(ensemble_numbers(ok, settings["low_k_shells"], settings["windows"]))
+    row.update(ensemble_numbers(ok, settings["low_k_shells"], settings["windows"], settings["confidence"]))
     return row
 
 
@@ -231,7 +231,7 @@ def plot(rows: list[dict], sweep: str, stem: Path) -> None:
 def main(snakemake) -> None:
     records = load_records(snakemake.input.records)
     p = snakemake.params
-    settings = {"low_k_shells": p.low_k_shells,
+    settings = {"low_k_shells": p.low_k_shells, "confidence": p.confidence,
                 "windows": FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii)}
     rows = sweep_rows(records, list(p.points), list(p.x), settings, compare=p.compare)
     write_csv(rows, COLUMNS, Path(snakemake.output.table))

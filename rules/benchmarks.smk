@@ -47,6 +47,7 @@ rule bench_sweep:
         nu_shells=ANALYSIS["nu_shells"],
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
+        confidence=ANALYSIS["confidence"],
         compare=lambda w: w.sweep not in NO_REFERENCE,
     log:
         f"{BENCH_DIR}/logs/sweeps/{{sweep}}.log",
@@ -158,6 +159,7 @@ rule bench_samples:
         counts=BENCH["samples"]["counts"],
         subsets=BENCH["samples"]["subsets"],
         resamples=BENCH["samples"]["resamples"],
+        confidence=ANALYSIS["confidence"],
         nu_shells=ANALYSIS["nu_shells"],
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],

@@ -12,6 +12,8 @@ from analysis.spectrum_file import checked_spectrum_dataset as spectrum_dataset
 from cf_checks import assert_cf_units
 from test_correlations import random_contacts
 
+RADII = np.geomspace(1.0, 16.0 / 4, 16)  # the radii of V_P for the box of spectra() [length]
+
 
 def spectra(count: int, box: float = 16.0, n_max: int = 8, seed: int = 0) -> list[xr.Dataset]:
     rng = np.random.default_rng(seed)
@@ -26,7 +28,8 @@ def spectra(count: int, box: float = 16.0, n_max: int = 8, seed: int = 0) -> lis
 
 
 def test_ensemble_of_normal_fluctuations():
-    ds = ensemble_dataset(spectra(30), nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), resamples=200)
+    ds = ensemble_dataset(spectra(30), nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+                          resamples=200)
     # independent random contacts: flat C_11 (nu ~ 0) and V_P ~ 1/R^2 (eta ~ 2)
     assert ds.attrs["nu_low"] < 0 < ds.attrs["nu_high"] or abs(ds.attrs["nu"]) < 0.15
     assert ds.attrs["eta"] == pytest.approx(2.0, abs=0.25)
@@ -56,7 +59,7 @@ def test_ensemble_refuses_mixed_conditions():
     a, b = spectra(2), spectra(2, seed=3)
     b[0].attrs["mu"] = 0.0
     with pytest.raises(ValueError, match="disagree on mu"):
-        ensemble_dataset(a + b, (0.3, 3.5), (1.0, 4.0), resamples=10)
+        ensemble_dataset(a + b, (0.3, 3.5), (1.0, 4.0), radii=RADII, confidence=0.95, resamples=10)
 
 
 def test_an_ensemble_of_few_samples_warns(tmp_path, capsys):

@@ -221,7 +221,7 @@ def test_nu_plus_eta_grid_holds_two_for_a_known_law_through_the_ensemble():
                for s, v in enumerate(values, start=1)]
     _, _, window = GRIDS["N1024"]
     ds = ensemble_dataset(spectra, nu_window=(0.2, 1.45), eta_window=window, radii=np.geomspace(1.0, box / 4, 16),
-                          resamples=200)
+                          confidence=0.95, resamples=200)
     a = ds.attrs
     assert abs(a["nu"] - 1.0) < 0.25 and abs(a["eta_grid"] - 1.0) < 0.25
     assert a["nu_plus_eta_grid_low"] < 2.0 < a["nu_plus_eta_grid_high"]

@@ -47,8 +47,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from formats.ensemble import ensemble_file_dataset
 from formats.netcdf import netcdf_global_attributes, write_atomically
-from formats.spectrum import COMPONENTS, complex_values
+from formats.spectrum import COMPONENTS, complex_values, read_spectrum_file
 
 from .cli import increasing_range, refuse, run_reporting_bad_input, writable_output
 from .correlations import block_average, correlation_matrices
@@ -60,11 +61,6 @@ from .windows import radius_window, shell_window, variance_radii
 FEW_SAMPLES = 5  # below this a percentile bootstrap over samples says little
 MIN_RESAMPLES = 10  # config/schema.yaml analysis.resamples minimum
 MIN_RADII_EVALUATED = 4  # config/schema.yaml analysis.radii minimum
-STRESS2 = "(force/length)^2 length^2"  # C = A <sigma sigma*>: stress^2 x area
-
-
-def _var(dims: tuple, data: np.ndarray, units: str, long_name: str) -> tuple:
-    return (dims, data, {"units": units, "long_name": long_name})
 
 
 def _exponent_attrs(prefix: str, fit: Exponent) -> dict:
@@ -94,8 +90,13 @@ def _nu_plus_eta_grid(shell_k, per_shell_11, nu_window, radii, vp_rows, eta_wind
 
 
 def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], eta_window: tuple[float, float],
-                     torque_window: tuple[float, float] | None = None, radii: np.ndarray | None = None,
-                     confidence: float = 0.95, resamples: int = 1000, transform_r: np.ndarray | None = None) -> xr.Dataset:
+                     torque_window: tuple[float, float] | None = None, *, radii: np.ndarray, confidence: float,
+                     resamples: int, transform_r: np.ndarray | None = None) -> xr.Dataset:
+    """The ensemble file's dataset (formats.ensemble) of ``spectra`` (one condition and
+    size): correlation matrices, V_P at ``radii`` [length], transforms at ``transform_r``
+    (default 64 distances from 1 to L/2), and the exponents fitted in ``nu_window``
+    [1/length], ``eta_window`` [length] and ``torque_window`` (default: the nu window),
+    with ``confidence`` intervals from ``resamples`` bootstrap resamples."""
     if len(spectra) < 2:
         raise ValueError(f"an ensemble needs at least 2 spectra, got {len(spectra)}")
     n_max = {int(ds.attrs["n_max"]) for ds in spectra}
@@ -110,8 +111,6 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     values = np.stack([complex_values(ds) for ds in spectra]) * weights[:, None, None, None]
     c = correlation_matrices(values, k, mean_length)
 
-    if radii is None:
-        radii = np.geomspace(1.0, mean_length / 4, 16)
     radii = np.asarray(radii, dtype=float)
     parts = [pressure_variance(complex_values(ds)[0][None], 2 * np.pi * n / length, length, radii)
              for ds, length in zip(spectra, lengths, strict=True)]
@@ -152,41 +151,18 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     pressure_t = np.stack([transform_tabulated(c.shell_k, c.radial_shell[0, 0], m, transform_r) for m in ms])
     torque_t = np.stack([transform_tabulated(c.shell_k, c.radial_shell[3, 3], m, transform_r) for m in ms])
 
-    ab, grid, shell, radius = ("a", "b"), ("kx", "ky"), ("shell",), ("radius",)
-    pressure2 = "(force/length)^2"
-    data = {
-        "C_cartesian": _var(ab + grid, c.cartesian, STRESS2, "Cartesian stress autocorrelation, Eq. (fourcarcor)"),
-        "C_radial": _var(ab + grid, c.radial, STRESS2, "radial stress autocorrelation, Eq. (fourier:radial:corr)"),
-        "shell_k": _var(shell, c.shell_k, "1/length", "mean |k| of the shell"),
-        "shell_modes": _var(shell, c.shell_modes, "1", "wavevectors in the shell"),
-        "C_cartesian_shell": _var(ab + shell, c.cartesian_shell, STRESS2, "shell average of C_cartesian"),
-        "C_cartesian_shell_error": _var(ab + shell, c.cartesian_shell_error, STRESS2, "standard error over samples"),
-        "C_radial_shell": _var(ab + shell, c.radial_shell, STRESS2, "shell average of C_radial"),
-        "C_radial_shell_error": _var(ab + shell, c.radial_shell_error, STRESS2, "standard error over samples"),
-        "C_pressure_block_shell": _var(shell, block_average(c.radial_shell), STRESS2, "mean of radial 11, 12, 21, 22"),
-        "C_pressure_block_per_sample": _var(("sample",) + shell, np.stack([block_average(row) for row in per_shell]),
-                                            STRESS2, "each sample's term of C_pressure_block_shell (its mean over "
-                                            "samples): for bootstraps and seed-paired contrasts"),
-        "V_P": _var(radius, vp, pressure2, "pressure variance on circles, Eq. (eqvar)"),
-        "V_P_error": _var(radius, vp_error, pressure2, "bootstrap standard deviation of V_P"),
-        "V_P_fluctuation": _var(radius, vp_rows[:, :-1].mean(axis=0), pressure2,
-                                "V_P without the spread of the samples' mean pressures (the k = 0 term)"),
-        "V_P_truncation": _var(radius, truncation, "1", "outer-shell share of the k-sum (truncation bound)"),
-        "pressure_transform": _var(("m", "r"), pressure_t, pressure2, "Eq. (transforms) of C_ring_11"),
-        "torque_transform": _var(("m", "r"), torque_t, pressure2, "Eq. (transforms) of C_ring_44"),
+    values = {
+        "C_cartesian": c.cartesian, "C_radial": c.radial, "shell_k": c.shell_k, "shell_modes": c.shell_modes,
+        "C_cartesian_shell": c.cartesian_shell, "C_cartesian_shell_error": c.cartesian_shell_error,
+        "C_radial_shell": c.radial_shell, "C_radial_shell_error": c.radial_shell_error,
+        "C_pressure_block_shell": block_average(c.radial_shell),
+        "C_pressure_block_per_sample": np.stack([block_average(row) for row in per_shell]),
+        "V_P": vp, "V_P_error": vp_error, "V_P_fluctuation": vp_rows[:, :-1].mean(axis=0), "V_P_truncation": truncation,
+        "pressure_transform": pressure_t, "torque_transform": torque_t,
     }
-    coords = {
-        "a": ("a", list(COMPONENTS), {"long_name": "first stress component (row)"}),
-        "b": ("b", list(COMPONENTS), {"long_name": "second stress component (column)"}),
-        "kx": ("kx", k, {"units": "1/length", "long_name": "2 pi n_x / <L>"}),
-        "ky": ("ky", k, {"units": "1/length", "long_name": "2 pi n_y / <L>"}),
-        "shell": ("shell", np.arange(1, len(c.shell_k) + 1), {"units": "1", "long_name": "round(|n|)"}),
-        "radius": ("radius", radii, {"units": "length", "long_name": "circle radius R"}),
-        "m": ("m", ms, {"units": "1", "long_name": "Bessel order of the transform"}),
-        "r": ("r", transform_r, {"units": "length", "long_name": "distance"}),
-        "sample_seed": ("sample", [int(ds.attrs.get("seed", -1)) for ds in spectra],
-                        {"long_name": "seed of the sample's packing (-1: unknown)"}),
-    }
+    coordinates = {"a": list(COMPONENTS), "b": list(COMPONENTS), "kx": k, "ky": k,
+                   "shell": np.arange(1, len(c.shell_k) + 1), "radius": radii, "m": ms, "r": transform_r,
+                   "sample_seed": [int(ds.attrs.get("seed", -1)) for ds in spectra]}
     attrs = {**netcdf_global_attributes("Ensemble stress correlations (Lemaitre et al., PRB 103, 054110)",
                                         "python -m analysis.ensemble", f"ensemble of {s} spectrum files"),
              "n_samples": s, "box_length": mean_length,
@@ -207,7 +183,7 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
             raise ValueError(f"spectra of one ensemble disagree on {name}: {sorted(map(str, values_))}")
         if None not in values_:
             attrs[name] = values_.pop()
-    return xr.Dataset(data, coords=coords, attrs=attrs)
+    return ensemble_file_dataset(values, coordinates, attrs)
 
 
 def argument_problems(args: argparse.Namespace) -> list[str]:
@@ -253,17 +229,14 @@ def main(argv: list[str] | None = None) -> int:
     refuse(parser, argument_problems(args))
 
     def step() -> None:
-        spectra = []
-        for path in args.spectra:
-            with xr.open_dataset(path, engine="netcdf4") as ds:
-                spectra.append(ds.load())
+        spectra = [read_spectrum_file(path) for path in args.spectra]
         length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
         nu_window = shell_window(args.nu_shells, length) if args.nu_shells else tuple(args.nu_window)
         eta_window = radius_window(args.eta_window_fraction, length) if args.eta_window_fraction else tuple(args.eta_window)
         radii_values = np.array(args.radii) if args.radii else variance_radii(eta_window, length, args.n_radii)
         result = ensemble_dataset(spectra, nu_window, eta_window,
                                   tuple(args.torque_window) if args.torque_window else None,
-                                  radii_values, args.confidence, args.resamples)
+                                  radii=radii_values, confidence=args.confidence, resamples=args.resamples)
         if args.nu_shells:
             result.attrs["nu_shells"] = list(args.nu_shells)
         if args.eta_window_fraction:

@@ -9,6 +9,7 @@ import numpy as np
 import xarray as xr
 
 from engine.cell import PeriodicCell
+from formats.packing import read_packing
 
 
 class PackingError(ValueError):
@@ -101,5 +102,5 @@ def network_from_dataset(ds: xr.Dataset, box_tolerance: float = 1e-12) -> Contac
 
 
 def load_network(path: Path) -> ContactNetwork:
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return network_from_dataset(ds.load())
+    """The contact network of a packing file."""
+    return network_from_dataset(read_packing(path))

@@ -17,6 +17,7 @@ from pathlib import Path
 import xarray as xr
 
 from formats.netcdf import write_atomically
+from formats.packing import read_packing
 from formats.spectrum import Spectrum, spectrum_dataset
 
 from .balance import balance_residuals
@@ -37,8 +38,7 @@ def checked_spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, 
 def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float, method: str = "nufft") -> xr.Dataset:
     """Compute the Hardy spectrum of ``packing`` up to shell ``n_max`` (NUFFT at relative
     ``tolerance``, or the direct sum), check its balance identities and write ``out``."""
-    with xr.open_dataset(packing, engine="netcdf4") as raw:
-        ds = raw.load()
+    ds = read_packing(packing)
     network = network_from_dataset(ds)
     if method == "nufft":
         spectrum = hardy_spectrum_nufft(network, n_max, tolerance)

@@ -37,6 +37,7 @@ import xarray as xr
 from engine.cell import PeriodicCell
 from formats.netcdf import netcdf_global_attributes, write_atomically
 from formats.packing import read_packing, read_structure
+from formats.structure import structure_file_dataset
 
 from .cli import refuse, run_reporting_bad_input, writable_output
 from .correlations import shell_index
@@ -143,39 +144,20 @@ def structure_dataset(packings: list[tuple[str, xr.Dataset]], n_shell: int, gap:
         rows.append(row)
     targets = targets + [float("nan")]
     first = packings[0][1]
-    dims3, dims2 = ("seed", "state", "shell"), ("seed", "state")
 
     def stacked(name):
         return np.array([[state[name] for state in row] for row in rows])
 
-    data = {
-        "S_density": (dims3, stacked("S_density"), {"units": "1", "long_name": "density structure factor S(k), "
-                                                    "shell average"}),
-        "S_neighbours": (dims3, stacked("S_neighbours"), {"units": "1", "long_name": "near-contact-number "
-                                                          "fluctuation spectrum |sum_j (z_j - <z>) e^{-ik.r_j}|^2 / N, "
-                                                          "shell average"}),
-        "mean_neighbours": (dims2, stacked("mean_neighbours"), {"units": "1", "long_name": "mean near-contact "
-                                                                "number <z> (gap below near_contact_gap (R_i + R_j))"}),
-        "touching_fraction": (dims2, stacked("touching_fraction"), {"units": "1", "long_name": "fraction of disks "
-                                                                    "with at least one near contact"}),
-        "packing_fraction": (dims2, stacked("packing_fraction"), {"units": "1", "long_name": "packing fraction"}),
-        "pressure": (dims2, stacked("pressure"), {"units": "force/length", "long_name": "virial pressure"}),
-        "box_length": (dims2, stacked("box_length"), {"units": "length", "long_name": "cell side"}),
-    }
-    coords = {
-        "seed": ("seed", [int(ds.attrs["seed"]) for _, ds in packings],
-                 {"long_name": "seed of the packing (the same seed pairs packings across conditions)"}),
-        "state": ("state", labels, {"long_name": "saved state: phi >= its target fraction, or the jammed packing"}),
-        "target_packing_fraction": ("state", np.array(targets), {"units": "1", "long_name": "requested fraction "
-                                                                 "(NaN: the final packing)"}),
-        "shell": ("shell", np.arange(1, n_shell + 1), {"units": "1", "long_name": "shell round(|n|), k = 2 pi n / L"}),
-    }
+    values = {name: stacked(name) for name in ("S_density", "S_neighbours", "mean_neighbours", "touching_fraction",
+                                               "packing_fraction", "pressure", "box_length")}
+    coordinates = {"seed": [int(ds.attrs["seed"]) for _, ds in packings], "state": labels,
+                   "target_packing_fraction": np.array(targets), "shell": np.arange(1, n_shell + 1)}
     attrs = netcdf_global_attributes("Structure along the compression (S(k), contact-number spectrum)",
                                      "analysis.structure", f"{len(packings)} packings")
     attrs |= {name: first.attrs[name] for name in ("mu", "model", "protocol", "n_particles")}
     attrs["near_contact_gap"] = float(gap)
     attrs["jamming_pressure"] = float(first.attrs["engine_jamming_pressure"])
-    return xr.Dataset(data, coords=coords, attrs=attrs)
+    return structure_file_dataset(values, coordinates, attrs)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -9,8 +9,10 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from formats.ensemble import read_ensemble
 from formats.packing import read_packing
-from formats.tables import write_csv, write_text
+from formats.structure import read_structure_file
+from formats.tables import read_csv, write_csv, write_text
 
 from .fits import paired_exponent_difference, paired_mean_difference
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
@@ -40,11 +42,6 @@ EXPONENT_COLUMNS = ["mu", "model", "protocol", "n_particles", "n_samples", "nu",
                     "condition", "ensemble"]
 
 
-def _attrs(path: Path) -> tuple[dict, dict]:
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return dict(ds.attrs), dict(ds.sizes)
-
-
 def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = Path(".")) -> None:
     """``packings``: (packing path, spectrum path) pairs relative to ``root``."""
     rows = []
@@ -66,7 +63,7 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     """``ensembles``: (condition name, ensemble path) pairs."""
     rows = []
     for condition, path in ensembles:
-        attrs, _ = _attrs(root / path)
+        attrs = read_ensemble(root / path).attrs
         row = {name: attrs.get(name) for name in EXPONENT_COLUMNS}
         row.update(condition=condition, ensemble=path)
         rows.append(row)
@@ -100,7 +97,7 @@ def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, i
     over mu = 0 at the last saved state both ensembles reached unjammed, over the pairs
     at the same packing fraction (before jamming both are compressed alike); None if
     there is no such state."""
-    a, b = xr.load_dataset(frictional, engine="netcdf4"), xr.load_dataset(frictionless, engine="netcdf4")
+    a, b = read_structure_file(frictional), read_structure_file(frictionless)
     if list(a["state"].values) != list(b["state"].values):
         return None
     candidates = [i for i in (last_dilute_state(a), last_dilute_state(b)) if i is not None]
@@ -122,10 +119,7 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
                              confidence: float) -> list[str]:
     """Markdown: the packing statistics of each role at ``n_particles`` (means with
     Student-t intervals over packings), then the published values to compare with."""
-    import csv
-
-    with open(packings_csv) as handle:
-        table = list(csv.DictReader(handle))
+    table = read_csv(packings_csv)
     pct = f"{100 * confidence:.0f}%"
     lines = ["", f"## Packing statistics (N = {n_particles}, means with {pct} intervals over packings)", "",
              "φ_J is φ of the first jammed relaxed state kept: it lies on the grid of compression stages "
@@ -163,10 +157,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
 
     ``ensembles``: condition name -> ensemble file; ``roles``: frictional, frictional_B,
     frictionless, switch -> condition name."""
-    data = {}
-    for condition, path in ensembles.items():
-        with xr.open_dataset(path, engine="netcdf4") as ds:
-            data[condition] = ds.load()
+    data = {condition: read_ensemble(path) for condition, path in ensembles.items()}
     by_role = {role: data[condition] for role, condition in roles.items()}
     frictional = by_role["frictional"]
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)

@@ -85,6 +85,11 @@ def cf_units(dataset: xr.Dataset) -> xr.Dataset:
     return out
 
 
+def read_netcdf(path: Path) -> xr.Dataset:
+    """A netCDF file of the study, loaded into memory and closed."""
+    return xr.load_dataset(path, engine="netcdf4")
+
+
 def model_unit(variable: xr.DataArray) -> str:
     """The model unit a variable of a study file counts (its ``unit_of``; "1" for a pure number)."""
     return variable.attrs.get("unit_of", variable.attrs.get("units", "1"))

@@ -17,7 +17,8 @@ from engine import __version__
 from engine.params import EngineParameters
 from engine.state import PackingResult, StageRecord, StructureSnapshot
 
-from .netcdf import netcdf_global_attributes
+from .layout import check_layout
+from .netcdf import netcdf_global_attributes, read_netcdf
 
 LENGTH, FORCE, TIME = "length", "force", "time"  # the study's units (config/engine.yaml)
 
@@ -170,7 +171,10 @@ def read_trace(dataset: xr.Dataset) -> list[StageRecord]:
     return [StageRecord(**{c: kinds.get(c, float)(v) for c, v in zip(columns, row, strict=True)}) for row in rows]
 
 
+REQUIRED = {name: None for name in ("position", "contact_i", "contact_j", "branch", "force")}  # what every reader uses
+
+
 def read_packing(path: Path) -> xr.Dataset:
-    """Open a packing file (loaded into memory, file closed)."""
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+    """A packing file (loaded into memory, file closed); refused if it lacks the variables
+    of a packing (docs/packing-format.md)."""
+    return check_layout("packing", path, read_netcdf(path), REQUIRED)

@@ -14,11 +14,13 @@ that later stages need not reopen the packing.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from .netcdf import netcdf_global_attributes
+from .layout import check_layout
+from .netcdf import netcdf_global_attributes, read_netcdf
 
 COMPONENTS = ("sigma1", "sigma2", "sigma3", "sigma4")
 CONDITION_ATTRIBUTES = ("mu", "model", "protocol", "seed", "pressure", "packing_fraction", "target_pressure",
@@ -84,3 +86,11 @@ def read_spectrum(ds: xr.Dataset) -> Spectrum:
     """The :class:`Spectrum` a spectrum file holds."""
     return Spectrum(values=complex_values(ds), k=ds["kx"].values, box_length=float(ds.attrs["box_length"]))
 
+
+
+REQUIRED = {name: None for name in ("sigma_k_real", "sigma_k_imag", "kx", "ky")}
+
+
+def read_spectrum_file(path: Path) -> xr.Dataset:
+    """A spectrum file, loaded (file closed); refused if it lacks the spectrum's variables."""
+    return check_layout("spectrum", path, read_netcdf(path), REQUIRED)

@@ -1,6 +1,6 @@
-"""Atomic writes of the study's tables, text and figures: each goes to a temporary name
-in its folder and is renamed when complete, so that an interrupted job leaves no
-half-written file.  (netCDF files: :func:`formats.netcdf.write_atomically`.)"""
+"""The study's tables, text and figures: CSV read back by :func:`read_csv`; every write
+goes to a temporary name in its folder and is renamed when complete, so that an
+interrupted job leaves no half-written file.  (netCDF files: :func:`formats.netcdf.write_atomically`.)"""
 
 from __future__ import annotations
 
@@ -9,6 +9,12 @@ import os
 from pathlib import Path
 
 from .netcdf import temporary_beside as _temporary_beside
+
+
+def read_csv(path: Path) -> list[dict[str, str]]:
+    """The rows of a CSV table with a header row, each a dict of strings by column."""
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
 
 
 def write_csv(rows: list[dict], columns: list[str], out: Path) -> None:

@@ -16,6 +16,7 @@ import xarray as xr  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
+from formats.packing import read_packing  # noqa: E402
 from formats.tables import save_figure  # noqa: E402, F401
 
 from ..force_chains import force_chains  # noqa: E402
@@ -23,11 +24,6 @@ from ..network import load_network  # noqa: E402
 
 LABELS = [r"$\sigma_1$", r"$\sigma_2$", r"$\sigma_3$", r"$\sigma_4$"]
 STRESS = "force/length"
-
-
-def open_dataset(path: Path) -> xr.Dataset:
-    """A netCDF file loaded into memory (file closed)."""
-    return xr.load_dataset(path, engine="netcdf4")
 
 
 def log_axis(axis) -> None:
@@ -64,7 +60,7 @@ def power_line(ax, ds: xr.Dataset, k: np.ndarray, y: np.ndarray, name: str, sign
 def chains_panel(ax, packing: Path, title: str) -> None:
     network = load_network(packing)
     chains = force_chains(network)
-    attrs = dict(open_dataset(packing).attrs)
+    attrs = dict(read_packing(packing).attrs)
     widths = 0.4 + 1.6 * chains.magnitude / chains.magnitude.max()
     segments = np.stack([chains.start, chains.end], axis=1)
     ax.add_collection(LineCollection(segments, linewidths=widths, colors="k"))

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from formats.spectrum import read_spectrum
+from formats.spectrum import read_spectrum, read_spectrum_file
 
 from ..fields import coarse_grained_fields
-from .common import LABELS, STRESS, condition_label, open_dataset, plt, save_figure
+from .common import LABELS, STRESS, condition_label, plt, save_figure
 
 
 def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     """``inputs["spectrum"]``: a spectrum file; ``params["cutoff"]``: r_c [length]."""
-    ds = open_dataset(inputs["spectrum"])
+    ds = read_spectrum_file(inputs["spectrum"])
     spectrum = read_spectrum(ds)
     cutoff = params["cutoff"]
     fields = coarse_grained_fields(spectrum, cutoff, grid_points=max(128, 4 * spectrum.n_max + 1))

@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import STRESS, condition_label, log_axis, open_dataset, plt, save_figure
+from formats.ensemble import read_ensemble
+
+from .common import STRESS, condition_label, log_axis, plt, save_figure
 
 PAIRS = ((0, 2), (0, 3), (1, 2), (1, 3))
 STYLES = ("o-", "s--", "^:", "x-.")  # under balance (Eq. mech) the four coincide: distinct markers show it
@@ -13,7 +15,7 @@ STYLES = ("o-", "s--", "^:", "x-.")  # under balance (Eq. mech) the four coincid
 
 def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     """``inputs["ensemble"]``: an ensemble file."""
-    ds = open_dataset(inputs["ensemble"])
+    ds = read_ensemble(inputs["ensemble"])
     k = ds["shell_k"].values
     c, e = ds["C_radial_shell"].values, ds["C_radial_shell_error"].values
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)

@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import STRESS, condition_label, log_axes, open_dataset, plt, power_line, save_figure
+from formats.ensemble import read_ensemble
+
+from .common import STRESS, condition_label, log_axes, plt, power_line, save_figure
 
 MARKERS = {"frictional": "s", "frictional_B": "o", "frictionless": "^"}
 
@@ -14,7 +16,7 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     """``inputs``: ensemble files of the roles frictional, frictional_B, frictionless."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
     for (role, marker), color in zip(MARKERS.items(), ("C0", "C1", "C2"), strict=True):
-        ds = open_dataset(inputs[role])
+        ds = read_ensemble(inputs[role])
         k = ds["shell_k"].values
         c, e = ds["C_radial_shell"].values[0, 0], ds["C_radial_shell_error"].values[0, 0]
         left.errorbar(k, c, yerr=e, fmt=marker, ms=3, color=color, capsize=1.5, label=condition_label(ds))

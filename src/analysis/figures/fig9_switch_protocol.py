@@ -4,14 +4,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import STRESS, chains_panel, condition_label, log_axes, open_dataset, plt, power_line, save_figure
+from formats.ensemble import read_ensemble
+
+from .common import STRESS, chains_panel, condition_label, log_axes, plt, power_line, save_figure
 
 
 def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     """``inputs["packing"]``: a switch packing; ``inputs["ensemble"]``: the switch ensemble."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 4.2), constrained_layout=True)
     chains_panel(left, inputs["packing"], "(a) friction switched on at jamming")
-    ds = open_dataset(inputs["ensemble"])
+    ds = read_ensemble(inputs["ensemble"])
     k = ds["shell_k"].values
     c, e = ds["C_radial_shell"].values[0, 0], ds["C_radial_shell_error"].values[0, 0]
     right.errorbar(k, c, yerr=e, fmt="o", ms=3, capsize=1.5, label=condition_label(ds))

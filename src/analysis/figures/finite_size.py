@@ -6,10 +6,11 @@ residual to judge the linear form by, so its extrapolation is an assumption)."""
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
+
+from formats.tables import read_csv
 
 from .common import plt, save_figure
 
@@ -28,8 +29,7 @@ def weighted_trend(x: np.ndarray, y: np.ndarray, sigma: np.ndarray) -> tuple[flo
 
 
 def _rows(path: Path) -> dict[str, list[dict]]:
-    with open(path) as handle:
-        table = list(csv.DictReader(handle))
+    table = read_csv(path)
     by_condition: dict[str, list[dict]] = {}
     for row in table:
         by_condition.setdefault(row["condition"], []).append(row)

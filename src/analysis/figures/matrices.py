@@ -6,15 +6,16 @@ from pathlib import Path
 
 import numpy as np
 
+from formats.ensemble import read_ensemble
 from formats.netcdf import model_unit
 
-from .common import condition_label, open_dataset, plt, save_figure
+from .common import condition_label, plt, save_figure
 
 SIGMA4_SCALE = 3.0  # sigma_4 entries multiplied by 3, as the paper's Figs. 2 and 3 (stated on the colour bar)
 
 
 def matrix_figure(ensemble: Path, name: str, title: str, stem: Path) -> None:
-    ds = open_dataset(ensemble)
+    ds = read_ensemble(ensemble)
     values = ds[name].values.copy()
     factors = np.array([1.0, 1.0, 1.0, SIGMA4_SCALE])
     values *= factors[:, None, None, None] * factors[None, :, None, None]

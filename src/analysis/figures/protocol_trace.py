@@ -6,11 +6,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import open_dataset, plt, save_figure
+from formats.packing import read_packing
+
+from .common import plt, save_figure
 
 
 def _trace(packing: Path) -> tuple[dict, dict[str, np.ndarray]]:
-    ds = open_dataset(packing)
+    ds = read_packing(packing)
     columns = {name[len("trace_"):]: ds[name].values for name in ds.data_vars if name.startswith("trace_")}
     return dict(ds.attrs), columns
 

@@ -7,8 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
+from formats.structure import read_structure_file
+
 from ..structure import last_dilute_state, low_k_mean
-from .common import log_axes, open_dataset, plt, save_figure
+from .common import log_axes, plt, save_figure
 
 
 def _mean_and_error(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -28,7 +30,7 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     styles = (("C0", "o", "-"), ("C1", "s", "--"), ("C2", "^", ":"), ("C3", "v", "-."), ("C4", "D", "-"))
     line_at = None
     for (label, path), (color, marker, line) in zip(inputs.items(), cycle(styles)):
-        ds = open_dataset(path)
+        ds = read_structure_file(path)
         tag = f"{label} (μ = {ds.attrs['mu']:g}, {ds.attrs['protocol']})"
         low = low_k_mean(ds["S_density"].values, lo, hi)  # (seed, state); NaN where not reached
         mean, error = _mean_and_error(low)

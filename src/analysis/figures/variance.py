@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import STRESS, condition_label, log_axes, open_dataset, plt, power_line, save_figure
+from formats.ensemble import read_ensemble
+
+from .common import STRESS, condition_label, log_axes, plt, power_line, save_figure
 
 
 def variance_figure(ensemble: Path, stem: Path, title: str) -> None:
-    ds = open_dataset(ensemble)
+    ds = read_ensemble(ensemble)
     r, v, e = ds["radius"].values, ds["V_P"].values, ds["V_P_error"].values
     fig, ax = plt.subplots(figsize=(4.8, 3.6), constrained_layout=True)
     ax.errorbar(r, v, yerr=e, fmt="o", ms=3, capsize=1.5, label="$V_P(R)$")
