@@ -286,7 +286,7 @@ def test_ci_study_end_to_end(project):
             touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
         finally:
             module.write_text(original)
-        assert set(re.findall(r"results/figures/(\w+)\.pdf", touched.stdout)) == redrawn, touched.stdout[-2000:]
+        assert set(re.findall(r"output: results/figures/(\w+)\.pdf", touched.stdout)) == redrawn, touched.stdout[-2000:]
         assert re.search(rf"^figure +{len(redrawn)}$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
         for rule in ("packing", "spectrum", "ensemble", "claims"):
             assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
