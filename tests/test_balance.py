@@ -9,6 +9,7 @@ from scipy.linalg import null_space
 from analysis.balance import balance_residuals, cartesian_tensor, radial_components
 from analysis.network import ContactNetwork
 from analysis.spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
+from engine.cell import PeriodicCell
 
 
 def balanced_network(seed: int, rows: int = 6, frictional: bool = True) -> ContactNetwork:
@@ -21,11 +22,12 @@ def balanced_network(seed: int, rows: int = 6, frictional: bool = True) -> Conta
     pos = np.stack([(col + 0.5 * (row % 2)).ravel(), (row * 1.0).ravel()], axis=1) + rng.normal(0, 0.05, (rows * rows, 2))
     pos = np.mod(pos, box)
     n = len(pos)
+    cell = PeriodicCell.square(box)
     pairs = []
     for a in range(n):
         for b in range(a + 1, n):
             d = pos[a] - pos[b]
-            d -= box * np.round(d / box)
+            d = cell.minimum_image(d)
             if np.hypot(*d) < 1.3:
                 pairs.append((a, b, d))
     nc = len(pairs)

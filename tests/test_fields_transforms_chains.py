@@ -11,6 +11,7 @@ from analysis.force_chains import force_chains
 from analysis.network import ContactNetwork
 from analysis.spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 from analysis.transforms import power_law_transform, riesz_constant, transform_function, transform_tabulated
+from engine.cell import PeriodicCell
 from test_balance import balanced_network
 
 
@@ -31,7 +32,7 @@ def test_field_of_one_contact_is_eq_gg():
     for ix, iy in [(20, 30), (25, 25), (10, 40), (60, 60), (0, 0)]:
         x = np.array([fields.grid[ix], fields.grid[iy]])
         d = x - ri + s[:, None] * r
-        d -= box * np.round(d / box)
+        d = PeriodicCell.square(box).minimum_image(d)
         line = np.sum(w * kernel(np.hypot(d[:, 0], d[:, 1]), cutoff))
         sigma = -np.outer(f, r) * line  # -(1/2) sum over both orderings
         expected = [-(sigma[0, 0] + sigma[1, 1]) / 2, (sigma[0, 0] - sigma[1, 1]) / 2,

@@ -98,8 +98,7 @@ def test_contacts_are_consistent_with_positions_and_net_forces(made):
     assert np.all(i < j)
     pairs = PeriodicCell(box).overlapping_pairs(pos, radius)
     assert np.array_equal(pairs, np.stack([i, j], axis=1))
-    d = pos[i] - pos[j]
-    d -= np.array(box) * np.round(d / np.array(box))
+    d = PeriodicCell(box).minimum_image(pos[i] - pos[j])
     assert np.allclose(ds["branch"].values, d, rtol=0, atol=1e-12)
     overlap = radius[i] + radius[j] - np.linalg.norm(d, axis=1)
     assert np.allclose(ds["overlap"].values, overlap, rtol=0, atol=1e-12)

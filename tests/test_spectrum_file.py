@@ -8,6 +8,7 @@ import xarray as xr
 from analysis.spectrum import hardy_spectrum_direct
 from analysis.spectrum_file import main
 from cf_checks import assert_cf_units
+from engine.cell import PeriodicCell
 from formats.spectrum import complex_values
 from test_balance import balanced_network
 
@@ -68,7 +69,7 @@ def test_a_spectrum_file_records_its_packing(tmp_path):
     position = np.array([[0.5, 0.5], [1.1, 0.5], [2.5, 3.9], [2.5, 0.2]])
     i, j = np.array([0, 2]), np.array([1, 3])
     branch = position[i] - position[j]
-    branch -= box * np.round(branch / box)  # minimum image, as the engine writes it
+    branch = PeriodicCell.square(box).minimum_image(branch)  # as the engine writes it
     packing = xr.Dataset(
         {"position": (("particle", "xy"), position), "radius": ("particle", np.full(4, 0.35)),
          "contact_i": ("contact", i), "contact_j": ("contact", j), "branch": (("contact", "xy"), branch),

@@ -8,14 +8,14 @@ import pytest
 from analysis.fits import bootstrap_exponent, paired_exponent_difference
 from analysis.spectrum import hardy_spectrum_nufft
 from analysis.variance import disk_filter, pressure_variance
+from engine.cell import PeriodicCell
 from test_correlations import random_contacts
 
 
 def disk_pressure(network, centre: np.ndarray, radius: float) -> float:
     """(1 / pi R^2) sum_c (F.r / 2) x (fraction of the branch r_i -> r_i - r_ij inside the disk)."""
     box = network.box_length
-    a = network.origin - centre
-    a -= box * np.round(a / box)  # nearest image of each branch
+    a = PeriodicCell.square(box).minimum_image(network.origin - centre)  # nearest image of each branch
     d = -network.branch
     qa, qb, qc = np.sum(d * d, 1), 2 * np.sum(a * d, 1), np.sum(a * a, 1) - radius**2
     disc = qb * qb - 4 * qa * qc

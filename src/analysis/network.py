@@ -53,7 +53,7 @@ class ContactNetwork:
         return net
 
 
-def network_from_dataset(ds: xr.Dataset, box_tolerance: float = 1e-12) -> ContactNetwork:
+def network_from_dataset(ds: xr.Dataset) -> ContactNetwork:
     """Validate a packing dataset (format of docs/packing-format.md) and extract its network."""
     for name in ("position", "contact_i", "contact_j", "branch", "force"):
         if name not in ds:
@@ -64,8 +64,10 @@ def network_from_dataset(ds: xr.Dataset, box_tolerance: float = 1e-12) -> Contac
     lx, ly = float(ds.attrs["box_length_x"]), float(ds.attrs["box_length_y"])
     if not (lx > 0 and ly > 0):
         raise PackingError(f"box lengths must be positive, got {lx}, {ly}")
-    if abs(lx - ly) > box_tolerance * lx:
-        raise PackingError(f"the cell is not square (L_x = {lx}, L_y = {ly}); the spectra need k = 2 pi n / L")
+    try:
+        PeriodicCell((lx, ly)).side("packing")  # the one square-cell check (engine.cell)
+    except ValueError as error:
+        raise PackingError(f"{error}; the spectra need k = 2 pi n / L") from None
     positions = np.asarray(ds["position"].values, dtype=float)
     i = np.asarray(ds["contact_i"].values)
     j = np.asarray(ds["contact_j"].values)
