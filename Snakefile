@@ -59,11 +59,11 @@ if not MISSING_ROLES:
 rule all:
     """Every table and figure of the study (the default target)."""
     input:
-        f"{RESULTS}/summary/packings.csv",
-        f"{RESULTS}/summary/exponents.csv",
-        [] if MISSING_ROLES else f"{RESULTS}/summary/claims.md",
-        f"{RESULTS}/summary/provenance.md",
-        expand(f"{RESULTS}/figures/{{figure}}.{{ext}}", figure=FIGURE_INPUTS, ext=("pdf", "png")),
+        summary_path("packings.csv"),
+        summary_path("exponents.csv"),
+        [] if MISSING_ROLES else summary_path("claims.md"),
+        summary_path("provenance.md"),
+        [figure_path(figure, ext) for figure in FIGURE_INPUTS for ext in ("pdf", "png")],
 
 
 # ./study.sh benchmarks (after `all`: it times the whole study); read only when a

@@ -57,6 +57,16 @@ def structure_path(condition, n):
     return f"{RESULTS}/structure/{condition}/N{n}.nc"
 
 
+def summary_path(name):
+    """A table of the study: packings.csv, exponents.csv, claims.md, provenance.md."""
+    return f"{RESULTS}/summary/{name}"
+
+
+def figure_path(figure, ext):
+    """A figure of the study (``figure`` a name of analysis.figures.FIGURES or a wildcard)."""
+    return f"{RESULTS}/figures/{figure}.{ext}"
+
+
 def structure_shells(n):
     """Shells of S(k) along the compression: k = 2 pi n / L up to analysis.structure_k_max,
     L the cell side of N disks at the target (at least the nu window's last shell)."""
@@ -171,7 +181,7 @@ def figure_inputs():
     available["protocol_trace"] = {name: packing_path(name, largest, 1) for name in CONDITIONS}
     available["structure_compression"] = {name: structure_path(name, largest) for name in CONDITIONS}
     if len(SIZES) >= 2:
-        available["finite_size"] = {"exponents": f"{RESULTS}/summary/exponents.csv"}
+        available["finite_size"] = {"exponents": summary_path("exponents.csv")}
     else:
         print("skipping finite_size: the study has one size (config sizes:)", file=sys.stderr)
     return available

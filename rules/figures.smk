@@ -8,8 +8,8 @@ rule figure:
     input:
         unpack(lambda w: {"code": figure_code(w.figure), **FIGURE_INPUTS[w.figure]}),
     output:
-        pdf=f"{RESULTS}/figures/{{figure}}.pdf",
-        png=report(f"{RESULTS}/figures/{{figure}}.png", category="Figures", caption="../docs/report/figure.rst"),
+        pdf=figure_path("{figure}", "pdf"),
+        png=report(figure_path("{figure}", "png"), category="Figures", caption="../docs/report/figure.rst"),
     params:
         settings=lambda w: FIGURE_PARAMS.get(w.figure, {}),
     log:

@@ -6,7 +6,7 @@ rule packings_table:
     input:
         [packing_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
     output:
-        f"{RESULTS}/summary/packings.csv",
+        summary_path("packings.csv"),
     params:
         spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
     log:
@@ -24,7 +24,7 @@ rule exponents_table:
     input:
         [ensemble_path(c, n) for c in CONDITIONS for n in SIZES],
     output:
-        f"{RESULTS}/summary/exponents.csv",
+        summary_path("exponents.csv"),
     params:
         conditions=[c for c in CONDITIONS for n in SIZES],
     log:
@@ -54,7 +54,7 @@ else:
             structure_frictionless=structure_path(role("frictionless"), LARGEST),
             packings=rules.packings_table.output[0],
         output:
-            report(f"{RESULTS}/summary/claims.md", category="Tables", caption="../docs/report/claims.rst"),
+            report(summary_path("claims.md"), category="Tables", caption="../docs/report/claims.rst"),
         params:
             confidence=ANALYSIS["confidence"],
             resamples=ANALYSIS["resamples"],
@@ -73,7 +73,7 @@ else:
 rule provenance:
     """Software versions, workflow commit and the configuration of this run."""
     output:
-        report(f"{RESULTS}/summary/provenance.md", category="Tables", caption="../docs/report/provenance.rst"),
+        report(summary_path("provenance.md"), category="Tables", caption="../docs/report/provenance.rst"),
     params:
         config=config,
     log:
