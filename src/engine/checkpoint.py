@@ -7,6 +7,7 @@ absent).  A run resumes a checkpoint only if it was written for the same paramet
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shutil
@@ -17,6 +18,17 @@ import numpy as np
 
 from .lammps_system import write_restart
 from .state import Snapshot
+
+
+def run_fingerprint(params, n_particles: int, seed: int, start=None) -> str:
+    """Hash of everything that determines a packing (engine parameters, N, seed, and the
+    start state if one is given): a checkpoint is only resumed by the run it was written for."""
+    text = json.dumps({"params": params.as_dict(), "n": n_particles, "seed": seed}, sort_keys=True)
+    digest = hashlib.sha256(text.encode())
+    if start is not None:
+        digest.update(np.ascontiguousarray(start.positions).tobytes())
+        digest.update(np.ascontiguousarray(start.radii).tobytes())
+    return digest.hexdigest()[:16]
 
 
 class CheckpointError(RuntimeError):

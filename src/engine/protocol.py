@@ -36,23 +36,20 @@ resumes from it.
 from __future__ import annotations
 
 import copy
-import hashlib
-import json
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from . import lammps_system as system
-from .checkpoint import Checkpoint
+from .checkpoint import Checkpoint, run_fingerprint
 from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
-from .state import DiskState, PackingResult, Snapshot, StageRecord, StructureSnapshot
+from .progress import Progress, packing_result, time_guide
+from .state import DiskState, PackingResult, Snapshot, StageRecord
 from .timestep import adaptive_timestep, approach_speed, max_squeeze_time
-
-FRICTIONLESS_JAMMING = 0.84  # phi_J of bidisperse disks (O'Hern et al. 2003): an upper bound for the progress line
 
 
 class ProtocolError(RuntimeError):
@@ -70,30 +67,6 @@ class Reading:
     @property
     def pressure(self) -> float:
         return self.monitor.pressure
-
-
-@dataclass
-class Progress:
-    """The protocol's progress, checkpointed after each accepted cycle (JSON)."""
-
-    cycle: int = 0
-    md_steps: int = 0
-    mu_now: float = 0.0
-    timestep: float = 0.0
-    log_strain: float = 0.0  # -ln(L / L_0) of the cell side
-    # [log strain, P] of the accepted jammed relaxed states at the current mu, since the last unjamming
-    jammed_points: list = field(default_factory=list)
-    strain_cap: float = 0.0  # largest strain of the next stage: stage_strain, reduced by overshoots
-    last_jammed: bool = False
-    last_pressure: float = 0.0
-    switched: bool = False
-    jamming_packing_fraction: float | None = None
-    switch_packing_fraction: float | None = None
-    max_relaxed_pressure: float = 0.0
-    wall_seconds: float = 0.0
-    trace: list = field(default_factory=list)  # StageRecord rows as dicts
-    # StructureSnapshot fields as dicts (positions flattened), one per fraction reached
-    structure: list = field(default_factory=list)
 
 
 def log(message: str, rank: int) -> None:
@@ -115,7 +88,8 @@ class JammingProtocol:
         self.seed = seed
         self.lmp = lmp
         self.rank = system.world_rank(lmp)
-        self.checkpoint = Checkpoint(checkpoint_dir, self.fingerprint(), self.rank) if checkpoint_dir else None
+        self.checkpoint = (Checkpoint(checkpoint_dir, run_fingerprint(params, n_particles, seed, start), self.rank)
+                           if checkpoint_dir else None)
         self.verbose = verbose
         self.progress = Progress()
         self.before_stage: tuple[Snapshot, dict] | None = None  # for a rollback
@@ -125,17 +99,6 @@ class JammingProtocol:
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
     # ----- set-up -------------------------------------------------------------------
-    def fingerprint(self) -> str:
-        """Hash of everything that determines the packing: a checkpoint is only resumed
-        by the run it was written for."""
-        text = json.dumps({"params": self.params.as_dict(), "n": self.n_particles, "seed": self.seed},
-                          sort_keys=True)
-        digest = hashlib.sha256(text.encode())
-        if self.start is not None:
-            digest.update(np.ascontiguousarray(self.start.positions).tobytes())
-            digest.update(np.ascontiguousarray(self.start.radii).tobytes())
-        return digest.hexdigest()[:16]
-
     def _spin_damping(self) -> float:
         # drag -gamma' w on spins with gamma' = gamma <R^2>/2 (moment of inertia over
         # mass), so that velocities and spins decay alike
@@ -269,21 +232,11 @@ class JammingProtocol:
         if self.verbose:
             elapsed = self.progress.wall_seconds + time.perf_counter() - self._clock
             log(f"cycle {record.cycle:4d} {kind:8s} strain {strain:9.3g} phi {record.packing_fraction:.5f} "
-                f"{self._remaining(record.packing_fraction, elapsed)}"
+                f"{time_guide(self.progress.log_strain, record.packing_fraction, elapsed)}"
                 f"P {record.pressure:<10.5g} contacts {record.contacts:5.0f} sliding {record.sliding:4.0f} "
                 f"residual {record.residual:9.3g} max speed {record.max_speed:9.3g} mu {record.mu:g} "
                 f"dt {record.timestep:.3g} steps {steps:8d} total {self.progress.md_steps:10d} "
                 f"wall {elapsed:8.1f} s", self.rank)
-
-    def _remaining(self, packing_fraction: float, elapsed: float) -> str:
-        """Progress for long runs: the wall time the compression to phi = 0.84 (frictionless
-        jamming; frictional packings stop lower) would take at the pace so far.  A guide,
-        not a bound: the jammed phase and the final relaxation cost more per strain."""
-        strain_done = self.progress.log_strain
-        strain_left = 0.5 * math.log(FRICTIONLESS_JAMMING / packing_fraction) if packing_fraction > 0 else 0.0
-        if strain_done <= 0 or strain_left <= 0:
-            return "(to phi 0.84 at this pace: -) "
-        return f"(to phi 0.84 at this pace: {elapsed * strain_left / strain_done:6.0f} s) "
 
     # ----- the schedule -------------------------------------------------------------
     def _before_switch(self) -> bool:
@@ -489,7 +442,8 @@ class JammingProtocol:
             self._count_wall_time()
             static = measure_static_packing(self.lmp, self.params.law(self.progress.mu_now))
             if max(static.max_force_residual, static.max_torque_residual) <= tolerance:
-                return self._result(static)
+                return packing_result(static, self.progress, system.lammps_version(self.lmp),
+                                      system.input_deck(self.lmp))
             if spent >= p.max_final_relaxation_time:
                 self._final_failure = (f"did not reach final_force_tolerance = {tolerance:g} within "
                                        f"max_final_relaxation_time = {p.max_final_relaxation_time:g} (exact residuals: "
@@ -497,23 +451,3 @@ class JammingProtocol:
                                        f"P = {reading.pressure:.4g})")
                 return None
             monitor_target *= 0.3
-
-    def _result(self, static) -> PackingResult:
-        progress = self.progress
-        return PackingResult(
-            state=static.state, contacts=static.contacts, net_force=static.net_force,
-            net_torque=static.net_torque, pressure=static.pressure, packing_fraction=static.packing_fraction,
-            max_force_residual=static.max_force_residual, max_torque_residual=static.max_torque_residual,
-            cycles=progress.cycle, steps=progress.md_steps, wall_seconds=progress.wall_seconds,
-            lammps_version=system.lammps_version(self.lmp),
-            trace=[StageRecord(**row) for row in progress.trace],
-            jamming_packing_fraction=float(progress.jamming_packing_fraction
-                                           if progress.jamming_packing_fraction is not None else static.packing_fraction),
-            max_relaxed_pressure=float(progress.max_relaxed_pressure),
-            switch_packing_fraction=(float(progress.switch_packing_fraction)
-                                     if progress.switch_packing_fraction is not None else float("nan")),
-            input_deck=system.input_deck(self.lmp),
-            structure=[StructureSnapshot(**(row | {"box": tuple(row["box"]),
-                                                   "positions": np.asarray(row["positions"]).reshape(-1, 2)}))
-                       for row in progress.structure],
-        )
