@@ -19,6 +19,8 @@ envvars:
 
 
 os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
+# for envs/study.post-deploy.sh (--sdm conda), which Snakemake runs from a copy: the project to install
+os.environ.update(STUDY_PROJECT_DIR=workflow.basedir)
 
 # The default study unless the command line names its own: a --configfile is a complete
 # study (engine settings from config/engine.yaml, nothing inherited from config.yaml).
@@ -29,10 +31,10 @@ if not workflow.overwrite_configfiles:
 
 # `--config sizes=[128,256]` gives the items as strings: read them as the integers they spell
 if isinstance(config.get("sizes"), list):
-    config["sizes"] = [int(n) if isinstance(n, str) and n.strip().isdigit() else n for n in config["sizes"]]
+    config["sizes"] = [int(n) if isinstance(n, str) and n.strip().isdecimal() else n for n in config["sizes"]]
 # the figure roles the config itself sets (before the schema fills the defaults): each must
 # name a condition (rules/common.smk)
-USER_FIGURE_ROLES = dict(config.get("figures") or {})
+USER_FIGURE_ROLES = dict(config["figures"]) if isinstance(config.get("figures"), dict) else {}
 validate(config, os.path.join(workflow.basedir, "config", "schema.yaml"))
 
 include: "rules/common.smk"

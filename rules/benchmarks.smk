@@ -1,6 +1,6 @@
 # Accuracy against cost, speed against the peers, numerical stress tests:
 # `./study.sh benchmarks` (settings: config/benchmarks.yaml).  Everything lands in
-# results/benchmarks/; results/benchmarks/summary.md gathers the tables.
+# {results}/benchmarks/ (results/benchmarks/ by default); its summary.md gathers the tables.
 
 include: "benchmark_points.smk"
 
@@ -75,7 +75,7 @@ rule bench_paper_scale_packing:
         STUDY_ENV
     shell:
         "mpiexec -n {params.ranks} python -m engine.simulate --engine-json '{params.engine}' --n-particles {params.n} "
-        "--seed {params.seed} --out {output} --checkpoint-dir {params.checkpoint} >> {log} 2>&1"
+        "--seed {params.seed} --out {output} --checkpoint-dir {params.checkpoint} --expect-ranks {params.ranks} >> {log} 2>&1"
 
 
 rule bench_paper_scale:

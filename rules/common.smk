@@ -193,26 +193,36 @@ FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]},
 
 
 def figure_code(figure):
-    """The figure's module and every module of src/analysis it imports, directly or through
-    another (relative imports): editing any of them redraws the figure, and only the
-    figures that use it."""
-    analysis = Path(workflow.basedir) / "src" / "analysis"
-    todo, modules = [analysis / "figures" / f"{figure}.py"], set()
+    """The figure's module and every module of src/analysis and src/formats it imports,
+    directly or through another (relative or absolute imports, packages' __init__ too):
+    editing any of them redraws the figure, and only the figures that use it."""
+    src = Path(workflow.basedir) / "src"
+    todo, modules = [src / "analysis" / "figures" / f"{figure}.py"], set()
     while todo:
         source = todo.pop()
-        if source in modules:
+        if source in modules or not source.is_file():
             continue
         modules.add(source)
-        for dots, name in re.findall(r"^\s*from (\.+)(\w+) import", source.read_text(), re.MULTILINE):
-            package = source.parent if len(dots) == 1 else source.parent.parent
-            if (package / f"{name}.py").is_file() and analysis in (package / f"{name}.py").parents:
-                todo.append(package / f"{name}.py")
+        if source.name != "__init__.py":
+            todo.append(source.parent / "__init__.py")
+        text = source.read_text()
+        imported = [(source.parent.parents[len(dots) - 2] if len(dots) > 1 else source.parent) / name
+                    for dots, name in re.findall(r"^\s*from (\.+)(\w*) import", text, re.MULTILINE)]
+        imported += [src / package / name for package, name in
+                     re.findall(r"^\s*from (analysis|formats)\.(\w+) import", text, re.MULTILINE)]
+        for target in imported:
+            todo += [target.with_suffix(".py"), target / "__init__.py"]
     return sorted(str(m) for m in modules)
 
 
 def asks_for_a_benchmark(arguments):
-    """Whether the command line names the target `benchmarks` or a file of
-    {results}/benchmarks/ other than the study's own rule timings (benchmarks/rules/)."""
+    """Whether the command line names the target `benchmarks`, a file of {results}/benchmarks/
+    other than the study's own rule timings (benchmarks/rules/), or (a job a cluster
+    executor started: --target-jobs / --allowed-rules) a benchmark rule."""
     folder, own = f"{RESULTS}/benchmarks/", f"{RESULTS}/benchmarks/rules/"
-    return any(a == "benchmarks" or (a.startswith(folder) and not a.startswith(own))
-               for a in arguments if not a.startswith("-"))
+    for argument in (a for a in arguments if not a.startswith("-")):
+        path = os.path.normpath(argument)
+        if (argument == "benchmarks" or argument.split(":")[0].startswith("bench_")
+                or (f"{path}/".startswith(folder) and not f"{path}/".startswith(own))):
+            return True
+    return False

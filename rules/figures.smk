@@ -1,6 +1,7 @@
 # The paper's figures (and the protocol trace): one rule; each figure needs only what it
-# draws (FIGURE_INPUTS, rules/common.smk) and takes its own module of analysis.figures as
-# input, so that editing one figure's code redraws that figure and nothing else.
+# draws (FIGURE_INPUTS, rules/common.smk) and takes as input its own module of
+# analysis.figures and every module of analysis and formats it imports (figure_code), so
+# that editing one redraws the figures that use it and nothing else.
 
 
 rule figure:

@@ -140,5 +140,5 @@ def test_the_structure_cli_refuses_bad_arguments_naming_them(tmp_path, capsys):
     with pytest.raises(SystemExit) as stop:
         main([str(tmp_path / "a.nc"), "--out", str(tmp_path / "s.nc"), "--n-shell", "0", "--gap", "-0.1"])
     err = capsys.readouterr().err
-    assert stop.value.code == 2 and "--n-shell 0: must be at least 1" in err and "--gap -0.1: must be > 0" in err
+    assert stop.value.code == 2 and "--n-shell 0: must be at least 1" in err and "--gap -0.1: must be >= 0" in err
     assert f"packing {tmp_path / 'a.nc'}: no such file" in err and not list(tmp_path.iterdir())

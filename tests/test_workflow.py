@@ -165,10 +165,10 @@ def test_the_conda_env_holds_the_projects_dependencies():
 
 
 def test_the_post_deploy_script_installs_the_project_from_its_real_path(tmp_path):
-    """Snakemake (deployment/conda.py) runs `<shebang interpreter> <workflow>/envs/study.post-deploy.sh`
-    (the env file's path with .yaml -> .post-deploy.sh) inside the env, from the folder it
-    was started in. Run it the same way from another folder, with a `python` that records
-    what it is asked to do."""
+    """Snakemake (deployment/conda.py) copies envs/study.post-deploy.sh into its conda prefix
+    and runs the copy (`<shebang interpreter> <copy>`) inside the env, from the folder it was
+    started in, with the environment of the Snakefile (which exports STUDY_PROJECT_DIR).
+    Run a copy the same way from another folder, with a `python` that records its arguments."""
     fake = tmp_path / "bin"
     fake.mkdir()
     record = tmp_path / "python_args"
@@ -176,12 +176,19 @@ def test_the_post_deploy_script_installs_the_project_from_its_real_path(tmp_path
     (fake / "python").chmod(0o755)
     elsewhere = tmp_path / "run_folder"
     elsewhere.mkdir()
-    env_file = ROOT / "envs" / "study.yaml"
-    deploy = env_file.with_suffix(".post-deploy.sh")
+    deploy = (ROOT / "envs" / "study.yaml").with_suffix(".post-deploy.sh")
+    copy = tmp_path / "conda" / "0123abcd.post-deploy.sh"
+    copy.parent.mkdir()
+    shutil.copy(deploy, copy)
     interpreter = deploy.read_text().splitlines()[0][2:].strip().split()
-    subprocess.run([*interpreter, str(deploy)], cwd=elsewhere, check=True,
-                   env={**os.environ, "PATH": f"{fake}{os.pathsep}{os.environ['PATH']}"})
+    env = {**os.environ, "PATH": f"{fake}{os.pathsep}{os.environ['PATH']}", "STUDY_PROJECT_DIR": str(ROOT)}
+    subprocess.run([*interpreter, str(copy)], cwd=elsewhere, check=True, env=env)
     assert record.read_text().split() == ["-m", "pip", "install", "--no-deps", "-e", str(ROOT)]
+    assert "os.environ.update(STUDY_PROJECT_DIR=workflow.basedir)" in (ROOT / "Snakefile").read_text()
+    # by hand, without the variable: the folder above the script
+    env.pop("STUDY_PROJECT_DIR")
+    subprocess.run([*interpreter, str(deploy)], cwd=elsewhere, check=True, env=env)
+    assert record.read_text().split()[-1] == str(ROOT)
 
 
 def test_lint_is_clean(project):

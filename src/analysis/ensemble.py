@@ -3,7 +3,9 @@
     python -m analysis.ensemble SPECTRUM.nc [SPECTRUM.nc ...] --out ENSEMBLE.nc \\
         (--nu-shells LO HI | --nu-window K_LO K_HI) \\
         (--eta-window-fraction F_LO F_HI | --eta-window R_LO R_HI) [--torque-window K_LO K_HI] \\
-        [--radii R1 R2 ... | --n-radii 16] [--confidence 0.95] [--resamples 1000]
+        (--radii R1 R2 ... | --n-radii N) --confidence C --resamples B
+
+(the workflow passes config/schema.yaml's analysis values: radii, confidence, resamples)
 
 Windows relative to the cell (shells, fractions of L; ``analysis.windows``) are what the
 workflow passes; absolute ones (1/length, length) are for use by hand.
@@ -13,7 +15,7 @@ fraction at the target pressure varies between samples); matrices are averaged o
 integer grid n and reported at k = 2 pi n / <L>, each sample weighted by its own area
 (``box_length_spread`` records the largest relative deviation of L from <L>).
 
-Layout (netCDF4; every variable has ``units`` and ``long_name``):
+Layout (netCDF4, ``formats.ensemble``; every variable has ``units`` and ``long_name``):
 
 * ``C_cartesian(a, b, kx, ky)``, ``C_radial(a, b, kx, ky)``: Eq. (fourcarcor) and
   Eq. (fourier:radial:corr), normalised as in :mod:`analysis.correlations`;
@@ -205,7 +207,7 @@ def argument_problems(args: argparse.Namespace) -> list[str]:
         problems.append(f"--confidence {args.confidence:g}: must lie in (0, 1)")
     if args.resamples < MIN_RESAMPLES:
         problems.append(f"--resamples {args.resamples}: need at least {MIN_RESAMPLES}")
-    return problems + writable_output("--out", args.out)
+    return problems or writable_output("--out", args.out)  # the output folder made only if all is well
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,6 +1,6 @@
 """Per-sample spectrum files: Hardy stress spectrum and balance checks of one packing.
 
-    python -m analysis.spectrum_file PACKING.nc OUT.nc --n-max 64 [--tolerance 1e-12] [--method nufft]
+    python -m analysis.spectrum_file PACKING.nc OUT.nc --n-max 64 --tolerance 1e-12 [--method nufft|direct]
 
 The file's layout is ``formats.spectrum``'s (the spectrum with its balance residuals,
 see :mod:`analysis.balance`, and the packing's condition).

@@ -171,9 +171,9 @@ def main(argv: list[str] | None = None) -> int:
     problems = [f"packing {path}: no such file" for path in args.packings if not path.is_file()]
     if args.n_shell < 1:
         problems.append(f"--n-shell {args.n_shell}: must be at least 1")
-    if not args.gap > 0:
-        problems.append(f"--gap {args.gap:g}: must be > 0")
-    refuse(parser, problems + writable_output("--out", args.out))
+    if not args.gap >= 0:
+        problems.append(f"--gap {args.gap:g}: must be >= 0")
+    refuse(parser, problems or writable_output("--out", args.out))  # the output folder made only if all is well
 
     def step() -> None:
         result = structure_dataset([(str(path), read_packing(path)) for path in args.packings], args.n_shell,

@@ -10,6 +10,7 @@ import numpy as np
 import xarray as xr
 
 from formats.ensemble import read_ensemble
+from formats.netcdf import read_attributes
 from formats.packing import read_packing
 from formats.structure import read_structure_file
 from formats.tables import read_csv, write_csv, write_text
@@ -63,7 +64,7 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     """``ensembles``: (condition name, ensemble path) pairs."""
     rows = []
     for condition, path in ensembles:
-        attrs = read_ensemble(root / path).attrs
+        attrs = read_attributes(root / path)  # the fits are global attributes
         row = {name: attrs.get(name) for name in EXPONENT_COLUMNS}
         row.update(condition=condition, ensemble=path)
         rows.append(row)

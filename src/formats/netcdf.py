@@ -90,6 +90,12 @@ def read_netcdf(path: Path) -> xr.Dataset:
     return xr.load_dataset(path, engine="netcdf4")
 
 
+def read_attributes(path: Path) -> dict:
+    """The global attributes of a netCDF file (its arrays are not read)."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return dict(ds.attrs)
+
+
 def model_unit(variable: xr.DataArray) -> str:
     """The model unit a variable of a study file counts (its ``unit_of``; "1" for a pure number)."""
     return variable.attrs.get("unit_of", variable.attrs.get("units", "1"))
