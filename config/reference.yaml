@@ -1,15 +1,20 @@
 # The committed reference study (issue 11): the four conditions at N = 1024 and 2048,
 # 16 packings each, with the paper's protocol as config/engine.yaml sets it (compression
 # only from the dilute phi = 0.30 at the paper's rate 5e-4 per unit time, stages of 5e-3,
-# adaptive relaxations and timestep), to be run on this project's 2-core machine and its
-# packings, ensembles, structure files, tables and figures committed under
-# results/reference/ as they complete.  Once they are,
+# adaptive relaxations and timestep), run on this project's 2-core machine
+# (scripts/reference_study.sh) and its packings, ensembles, structure files, tables and
+# figures committed under results/reference/ as they complete.  Once they are,
 #     ./study.sh --configfile config/reference.yaml
 # redraws every figure and table from the committed packings (spectra are recomputed; no
-# packing job runs).  The sizes and the schedule are provisional: README, "The reference
-# study", gives the costs measured so far (one N = 1024 packing at the paper's rate:
-# ~1100 s on one core; N = 16000: over an hour on 2 ranks) and the rate-convergence
-# benchmark that decides them.
+# packing job runs).
+# Why the paper's own rate, not a faster one: the rate benchmark (results/benchmarks/
+# rate.csv, N = 1024) shows 30x and 100x making denser frictional packings (phi_J +0.02)
+# with a larger low-k C_ring_11, so the fast end is not quasi-static; at 3x and 10x too
+# few seeds were finished when this run had to start to say they are indistinguishable,
+# and their cost per packing is within a factor ~2 of the paper's (one core: ~300-850 s at
+# N = 1024 at the paper's rate, 130-250 s at 3x-10x, with outliers at every rate).  At the
+# paper's rate the whole run is ~11 h of this machine (estimate from those costs), within
+# the issue's ~12 h budget; N = 4096 would add ~10 h, so 2048 is the largest N it allows.
 engine: {}                      # config/engine.yaml alone: the paper's schedule
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
