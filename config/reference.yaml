@@ -13,8 +13,10 @@
 # few seeds were finished when this run had to start to say they are indistinguishable,
 # and their cost per packing is within a factor ~2 of the paper's (one core: ~300-850 s at
 # N = 1024 at the paper's rate, 130-250 s at 3x-10x, with outliers at every rate).  At the
-# paper's rate the whole run is ~11 h of this machine (estimate from those costs), within
-# the issue's ~12 h budget; N = 4096 would add ~10 h, so 2048 is the largest N it allows.
+# paper's rate the whole run is an estimated 11-18 h of this machine (from those costs and
+# N = 2048 at ~2.5x the cost of 1024), about the issue's ~12 h budget; N = 4096 would add
+# more than 10 h, so 2048 is the largest N it allows.  The measured cost per packing is in
+# results/reference/summary/packings.csv (wall_seconds, md_steps) once the run is done.
 engine: {}                      # config/engine.yaml alone: the paper's schedule
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
