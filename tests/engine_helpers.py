@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from analysis.packing_checks import contact_components
 from engine.cell import PeriodicCell
 from engine.contact_law import LawParameters
 from engine.lammps_system import create_system
@@ -56,8 +57,4 @@ def lammps_with(state: DiskState, contact_law: LawParameters, timestep: float = 
 def contact_force_components(ds) -> tuple[np.ndarray, np.ndarray]:
     """Normal and tangential components (F_n, F_t) of each contact force of a packing
     file, along the branch vector and its rotation by +90 degrees."""
-    d = ds["branch"].values
-    n = d / np.linalg.norm(d, axis=1)[:, None]
-    t = np.stack([-n[:, 1], n[:, 0]], axis=1)
-    force = ds["force"].values
-    return np.sum(force * n, axis=1), np.sum(force * t, axis=1)
+    return contact_components(ds["branch"].values, ds["force"].values)

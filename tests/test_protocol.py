@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from analysis.packing_checks import accepted_stages, packing_problems
 from cf_checks import assert_cf_units
 from engine.cell import PeriodicCell
 from engine.simulate import make_packing, parameters_from_args
@@ -134,21 +135,6 @@ def test_same_seed_gives_the_same_packing_bitwise(tmp_path_factory, made):
         assert np.array_equal(ds[name].values, again[name].values), name
 
 
-def accepted_stages(ds) -> list:
-    """The trace without the stages a rollback undid (a compress and its relax)."""
-    rows = read_trace(ds)
-    kept: list = []
-    for row in rows:
-        if row.kind == "rollback":
-            while kept and kept[-1].kind in ("relax", "compress"):
-                undone = kept.pop()
-                if undone.kind == "compress":
-                    break
-            continue
-        kept.append(row)
-    return kept
-
-
 def test_the_protocol_only_compresses(made):
     """The cell is never expanded: along the kept stages the log strain only grows, every
     compression strains by > 0, and no kept relaxed jammed state lies above the target
@@ -170,6 +156,33 @@ def test_the_protocol_only_compresses(made):
             before = [r for r in rows[:i] if r.kind == "compress"][-1]
             assert row.log_strain == pytest.approx(before.log_strain - before.strain, abs=1e-12)
     assert sum(row.md_steps for row in rows) == ds.attrs["md_steps"]
+    assert packing_problems(ds) == []  # the checks every packing of a result passes (analysis.packing_checks)
+
+
+def test_the_packing_checks_find_each_violation(made):
+    """analysis.packing_checks on a good packing altered one way at a time."""
+    _, ds = made
+
+    def altered(change):
+        bad = ds.copy(deep=True)
+        change(bad)
+        return " | ".join(packing_problems(bad))
+
+    assert "max_torque_residual = 1e-06 > final_force_tolerance" in altered(
+        lambda b: b.attrs.update(max_torque_residual=1e-6))
+    assert "with F_n <= 0" in altered(lambda b: b["force"].values.__setitem__(0, -b["force"].values[0]))
+
+    def push_sideways(b):
+        n = b["branch"].values[0] / np.linalg.norm(b["branch"].values[0])
+        b["force"].values[0] += 2.0 * np.linalg.norm(b["force"].values[0]) * np.array([-n[1], n[0]])
+
+    assert "beyond the Coulomb bound" in altered(push_sideways)
+
+    def expand(b):
+        kept = [i for i, row in enumerate(read_trace(b)) if row.kind == "relax"]
+        b["trace_log_strain"].values[kept[-1]] = b["trace_log_strain"].values[kept[0]] - 0.1
+
+    assert "the cell was expanded" in altered(expand)
 
 
 def test_friction_switch_restores_mu_below_the_target_then_compresses(made):

@@ -277,6 +277,9 @@ def test_ci_study_end_to_end(project):
     assert len(list((project / "results" / "packings").rglob("*.nc"))) == 12
     claims = (project / "results" / "summary" / "claims.md").read_text()
     assert claims.count("| **") >= 12 and "The paper's anomaly" in claims
+    assert "12 of 12 packings pass." in claims  # analysis.packing_checks, on every packing
+    with open(project / "results" / "summary" / "packings.csv") as handle:
+        assert {row["checks"] for row in csv.DictReader(handle)} == {"ok"}
     # nothing to do a second time
     again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
     assert "Nothing to be done" in again.stdout + again.stderr

@@ -14,6 +14,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from .packing_checks import contact_components
+
 SLIDING_TOLERANCE = 1e-6  # relative: a capped contact sits at mu F_n to round-off
 
 # Published values for bidisperse disks (50:50, diameter ratio 1.4, as here), at jamming
@@ -46,9 +48,7 @@ def sliding_fraction(branch: np.ndarray, force: np.ndarray, mu: float) -> float:
     """Fraction of contacts at the Coulomb limit (0 for mu = 0)."""
     if mu == 0 or len(force) == 0:
         return 0.0
-    normal = branch / np.linalg.norm(branch, axis=1)[:, None]
-    f_n = np.sum(force * normal, axis=1)
-    f_t = force[:, 1] * normal[:, 0] - force[:, 0] * normal[:, 1]  # along n rotated by +pi/2
+    f_n, f_t = contact_components(branch, force)
     return float(np.mean(np.abs(f_t) >= (1 - SLIDING_TOLERANCE) * mu * np.abs(f_n)))
 
 

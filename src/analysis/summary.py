@@ -16,6 +16,7 @@ from formats.structure import read_structure_file
 from formats.tables import read_csv, write_csv, write_text
 
 from .fits import paired_exponent_difference, paired_mean_difference
+from .packing_checks import packing_problems
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (
@@ -31,7 +32,7 @@ from .verdicts import (
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
                    "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
                    "n_contacts", "z", "z_no_rattlers", "rattler_fraction", "sliding_fraction", "compression_cycles",
-                   "md_steps", "wall_seconds", "spectrum"]
+                   "md_steps", "wall_seconds", "checks", "spectrum"]  # checks: analysis.packing_checks ("ok" or the problems)
 STATISTICS = [("jamming_packing_fraction", "φ_J (first jammed state kept)"), ("packing_fraction", "φ at the target"),
               ("z", "z (all disks)"), ("z_no_rattlers", "z without rattlers"), ("rattler_fraction", "rattlers"),
               ("sliding_fraction", "sliding contacts")]
@@ -49,7 +50,8 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
     for packing, spectrum in packings:
         ds = read_packing(root / packing)
         attrs, sizes = dict(ds.attrs), dict(ds.sizes)
-        rows.append(packing_statistics(ds) | {
+        problems = packing_problems(ds)
+        rows.append(packing_statistics(ds) | {"checks": "; ".join(problems) if problems else "ok",
                      "path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
@@ -147,6 +149,11 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
               "diameter ratio 1.4, as here; at the target P = 10, φ and z lie a little above them "
               "(z − z_J ~ P^(1/3) for Hertz contacts):", ""]
     lines += [f"- {mu}: {values} — {source}" for mu, (values, source) in LITERATURE.items()]
+    failing = [r for r in table if r.get("checks", "ok") != "ok"]
+    lines += ["", f"Packing checks (analysis.packing_checks: balance within the final tolerance, the Coulomb "
+              f"bound, compression only, a final relaxation): {len(table) - len(failing)} of {len(table)} "
+              "packings pass" + ("." if not failing else "; failing:"), ""]
+    lines += [f"- {r['path']}: {r['checks']}" for r in failing]
     return lines
 
 

@@ -1,0 +1,72 @@
+"""Is a packing file a valid packing of the paper's protocol?  The checks every packing of
+a result must pass (issue 11: every committed packing), from the file alone:
+
+* mechanical equilibrium: the largest force and torque residuals (max |F_i| and
+  max 2|tau_i|/d over the mean contact force) within the engine's
+  ``final_force_tolerance`` (the packing's ``engine_final_force_tolerance``);
+* the Coulomb bound of Eq. (Coulomb) on every contact, |F_t| <= mu F_n (to round-off),
+  with F_n > 0 (every listed contact pushes);
+* compression only: along the stages of the protocol trace that were kept (a rollback
+  undoes its compression and relaxation), the log strain never decreases, and every
+  compression stage strains by > 0;
+* the run ended with its final relaxation (the trace's last row is ``final``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from formats.packing import read_trace
+
+ROUNDOFF = 1e-13  # relative: the projection of a stored force vector on n and t
+
+
+def contact_components(branch: np.ndarray, force: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Normal and tangential components (F_n, F_t) of each contact force, along n_ij =
+    r_ij / |r_ij| and t_ij = n_ij rotated by +pi/2 (paper, Sec. II)."""
+    normal = branch / np.linalg.norm(branch, axis=1)[:, None]
+    f_n = np.sum(force * normal, axis=1)
+    f_t = force[:, 1] * normal[:, 0] - force[:, 0] * normal[:, 1]
+    return f_n, f_t
+
+
+def accepted_stages(ds: xr.Dataset) -> list:
+    """The protocol trace (formats.packing.read_trace) without the stages a rollback undid
+    (its compression and the relaxation after it)."""
+    kept: list = []
+    for row in read_trace(ds):
+        if row.kind == "rollback":
+            while kept and kept[-1].kind in ("relax", "compress"):
+                if kept.pop().kind == "compress":
+                    break
+            continue
+        kept.append(row)
+    return kept
+
+
+def packing_problems(ds: xr.Dataset) -> list[str]:
+    """What makes ``ds`` (a packing file) not a valid packing of the protocol; [] if nothing."""
+    problems = []
+    tolerance = float(ds.attrs["engine_final_force_tolerance"])
+    for name in ("max_force_residual", "max_torque_residual"):
+        if not float(ds.attrs[name]) <= tolerance:
+            problems.append(f"{name} = {float(ds.attrs[name]):.3g} > final_force_tolerance = {tolerance:.3g}")
+    force = ds["force"].values
+    if len(force):
+        f_n, f_t = contact_components(ds["branch"].values, force)
+        roundoff = ROUNDOFF * np.linalg.norm(force, axis=1)
+        if not np.all(f_n > 0):
+            problems.append(f"{int(np.sum(f_n <= 0))} contact(s) with F_n <= 0")
+        excess = np.abs(f_t) - float(ds.attrs["mu"]) * f_n - roundoff
+        if np.any(excess > 0):
+            problems.append(f"{int(np.sum(excess > 0))} contact(s) beyond the Coulomb bound |F_t| <= mu F_n")
+    rows = read_trace(ds)
+    if not rows or rows[-1].kind != "final":
+        problems.append("the protocol trace does not end with the final relaxation")
+    strains = [row.log_strain for row in accepted_stages(ds)]
+    if any(b < a for a, b in zip(strains, strains[1:], strict=False)):
+        problems.append("the cell was expanded: the log strain decreases along the kept stages")
+    if any(row.strain <= 0 for row in rows if row.kind == "compress"):
+        problems.append("a compression stage with strain <= 0")
+    return problems
