@@ -56,7 +56,7 @@ def test_finite_size_figure_draws_intervals_that_exclude_their_estimate(tmp_path
     is still drawn (bars clipped at 0, the empty row left out), with a trend for 3 sizes."""
     import csv
 
-    from analysis.figures import draw
+    from analysis.figures import make
 
     names = ("nu_block", "eta_grid", "torque_alpha")
     rows = []
@@ -71,5 +71,34 @@ def test_finite_size_figure_draws_intervals_that_exclude_their_estimate(tmp_path
         writer = csv.DictWriter(handle, fieldnames=sorted({k for r in rows for k in r}))
         writer.writeheader()
         writer.writerows(rows)
-    draw("finite_size", {"exponents": path}, {}, tmp_path / "finite_size")
+    make("finite_size", {"exponents": path}, {}, tmp_path / "finite_size")
     assert (tmp_path / "finite_size.pdf").stat().st_size > 0 and (tmp_path / "finite_size.png").stat().st_size > 0
+
+
+def test_every_figure_module_has_the_uniform_parts_and_draws_data_without_files():
+    """analysis.figures: SIZE, read(inputs, params) and draw(fig, data) in every module;
+    draw takes data of any origin (here built in memory, no file read)."""
+    import importlib
+    import inspect
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from analysis.figures import FIGURES
+
+    for name in FIGURES:
+        module = importlib.import_module(f"analysis.figures.{name}")
+        assert len(module.SIZE) == 2, name
+        assert list(inspect.signature(module.read).parameters) == ["inputs", "params"], name
+        assert list(inspect.signature(module.draw).parameters) == ["fig", "data"], name
+    trace = importlib.import_module("analysis.figures.protocol_trace")
+    kinds = np.array(["relax", "compress", "relax", "final"])
+    columns = {"kind": kinds, "pressure": np.array([0.0, 0.0, 3.0, 10.0]), "contacts": np.array([0, 10, 40, 50]),
+               "packing_fraction": np.array([0.5, 0.6, 0.8, 0.81])}
+    fig = plt.figure(figsize=trace.SIZE)
+    trace.draw(fig, {"made in memory": ({"n_particles": 32, "mu": 1.0, "protocol": "standard",
+                                         "target_pressure": 10.0}, columns)})
+    assert len(fig.axes) == 2 and fig.axes[0].get_lines()
+    plt.close(fig)

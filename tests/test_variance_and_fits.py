@@ -56,7 +56,8 @@ def synthetic_samples(rng, x, exponent, samples=30, noise=0.3):
 def test_fit_recovers_a_power_law(exponent):
     rng = np.random.default_rng(5)
     x = np.geomspace(0.1, 2.0, 20)
-    fit = bootstrap_exponent(x, synthetic_samples(rng, x, exponent), lambda s: s.mean(axis=0), (0.1, 2.0))
+    fit = bootstrap_exponent(x, synthetic_samples(rng, x, exponent), lambda s: s.mean(axis=0), (0.1, 2.0),
+                             confidence=0.95, resamples=1000)
     assert fit.low < exponent < fit.high
     assert fit.value == pytest.approx(exponent, abs=0.1)
     assert fit.high - fit.low < 0.2
@@ -76,7 +77,8 @@ def test_bootstrap_intervals_cover_the_truth_at_about_the_stated_rate():
 
 def test_fit_window_must_hold_points():
     with pytest.raises(ValueError, match="fit window"):
-        bootstrap_exponent(np.array([1.0, 2.0]), np.ones((3, 2)), lambda s: s.mean(axis=0), (5.0, 6.0))
+        bootstrap_exponent(np.array([1.0, 2.0]), np.ones((3, 2)), lambda s: s.mean(axis=0), (5.0, 6.0),
+                           confidence=0.95, resamples=100)
 
 
 def gaussian_pressure_spectra(rng, box: float, n_max: int, nu: float, samples: int) -> tuple[np.ndarray, np.ndarray]:
@@ -111,10 +113,12 @@ def test_grid_model_recovers_nu_from_the_variance_where_the_log_slope_is_biased(
     vp = pressure_variance(sigma1, k, box, radii)
     model = GridVarianceModel(box, n_max, radii)
     fit = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, sign=1.0,
-                             resamples=200, estimator=lambda mask, y: grid_model_exponent(model, mask, y))
+                             confidence=0.95, resamples=200,
+                             estimator=lambda mask, y: grid_model_exponent(model, mask, y))
     assert fit.low < nu < fit.high
     assert abs(fit.value - nu) < 0.15
-    slope = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, resamples=50)
+    slope = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, confidence=0.95,
+                               resamples=50)
     if nu >= 1.0:
         assert slope.value - (2 - nu) > 0.2
 
@@ -134,7 +138,8 @@ def test_grid_model_intervals_cover_at_close_to_the_nominal_rate():
         sigma1, k = gaussian_pressure_spectra(rng, box, n_max, 1.0, samples=10)
         vp = pressure_variance(sigma1, k, box, radii)
         fit = bootstrap_exponent(radii, vp.per_sample, lambda rows: rows.mean(axis=0), window, sign=1.0,
-                                 resamples=200, estimator=lambda mask, y: grid_model_exponent(model, mask, y),
+                                 confidence=0.95, resamples=200,
+                                 estimator=lambda mask, y: grid_model_exponent(model, mask, y),
                                  seed=int(rng.integers(1 << 30)))
         hits += fit.low < 1.0 < fit.high
     assert 34 <= hits <= 40
@@ -151,10 +156,12 @@ def test_paired_exponent_difference_cancels_what_the_pairs_share():
     noise = lambda: np.exp(rng.normal(0.0, 0.02, (seeds, k.size)))  # noqa: E731
     first = k ** -(1.0 + tilt) * noise()
     second = k ** -(0.0 + tilt) * noise()
-    value, low, high = paired_exponent_difference((k, first, (0.4, 2.1)), (k, second, (0.4, 2.1)), resamples=500)
+    value, low, high = paired_exponent_difference((k, first, (0.4, 2.1)), (k, second, (0.4, 2.1)), confidence=0.95,
+                                                  resamples=500)
     assert low < 1.0 < high and high - low < 0.1 and value == pytest.approx(1.0, abs=0.05)
     with pytest.raises(ValueError, match="differ in number"):
-        paired_exponent_difference((k, first, (0.4, 2.1)), (k, second[:5], (0.4, 2.1)))
+        paired_exponent_difference((k, first, (0.4, 2.1)), (k, second[:5], (0.4, 2.1)), confidence=0.95,
+                                   resamples=100)
 
 
 def known_law_spectra(rng, grid: str, nu: float, samples: int) -> tuple[np.ndarray, np.ndarray, float]:
@@ -185,7 +192,7 @@ def test_spectral_nu_recovers_the_law_of_gaussian_spectra(grid, nu):
     first, last = NU_SHELLS[grid]
     window = (c.shell_k[first - 1] * 0.999, c.shell_k[last - 1] * 1.001)
     fit = bootstrap_exponent(c.shell_k, c.per_sample_radial_shell[:, 0, 0], lambda rows: rows.mean(axis=0), window,
-                             resamples=300)
+                             confidence=0.95, resamples=300)
     assert fit.low < nu < fit.high and abs(fit.value - nu) < 0.2
 
 
@@ -201,7 +208,7 @@ def test_spectral_nu_intervals_cover_at_close_to_the_nominal_rate_on_the_paper_g
         c = correlation_matrices(values, k, box)
         window = (c.shell_k[0] * 0.999, c.shell_k[15] * 1.001)
         fit = bootstrap_exponent(c.shell_k, c.per_sample_radial_shell[:, 0, 0], lambda rows: rows.mean(axis=0),
-                                 window, resamples=200, seed=int(rng.integers(1 << 30)))
+                                 window, confidence=0.95, resamples=200, seed=int(rng.integers(1 << 30)))
         hits += fit.low < 1.0 < fit.high
     assert 34 <= hits <= 40
 

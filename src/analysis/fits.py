@@ -67,8 +67,8 @@ def percentile_interval(draws: np.ndarray, confidence: float) -> tuple[float, fl
 
 
 def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callable[[np.ndarray], np.ndarray],
-                       window: tuple[float, float], sign: float = -1.0, confidence: float = 0.95,
-                       resamples: int = 1000, seed: int = 0,
+                       window: tuple[float, float], sign: float = -1.0, *, confidence: float,
+                       resamples: int, seed: int = 0,
                        estimator: Callable[[np.ndarray, np.ndarray], float] | None = None) -> Exponent:
     """Exponent sign * d log y / d log x with y = statistic(per_sample rows), per_sample
     of shape (S, ...); the bootstrap redraws the S rows.  ``estimator(inside, y_inside)``
@@ -94,8 +94,7 @@ def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callabl
 
 def paired_exponent_difference(first: tuple[np.ndarray, np.ndarray, tuple[float, float]],
                                second: tuple[np.ndarray, np.ndarray, tuple[float, float]], sign: float = -1.0,
-                               confidence: float = 0.95, resamples: int = 1000,
-                               seed: int = 0) -> tuple[float, float, float]:
+                               *, confidence: float, resamples: int, seed: int = 0) -> tuple[float, float, float]:
     """exponent(first) - exponent(second), each ``(x, rows, window)``: sign * d log y / d log x
     of the rows' mean over the window.  Rows are paired (row i of both from the same seed);
     the bootstrap redraws the pairs jointly, so what a pair shares (its start state)

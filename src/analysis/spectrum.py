@@ -88,7 +88,7 @@ def gauss_legendre_nodes(max_argument: float, tolerance: float) -> int:
     raise ValueError(f"no Gauss-Legendre rule reaches {tolerance} for |k.r| up to {max_argument}")
 
 
-def hardy_spectrum_nufft(network: ContactNetwork, n_max: int, tolerance: float = 1e-12,
+def hardy_spectrum_nufft(network: ContactNetwork, n_max: int, tolerance: float,
                          threads: int = 1) -> Spectrum:
     """Eq. (hardy) via Gauss-Legendre nodes on each branch and a type-1 NUFFT.
 

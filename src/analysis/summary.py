@@ -158,8 +158,8 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
 
 
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
-                    structures: dict[str, Path] | None = None, low_shells: tuple[int, int] = (1, 4),
-                    resamples: int = 1000, packings_csv: Path | None = None) -> None:
+                    structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
+                    packings_csv: Path | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 

@@ -1,11 +1,14 @@
-"""The paper's figures 1-9, the protocol trace and the structure along the compression,
-one module each (``figN_*.py``, ...), drawn from packing, spectrum, ensemble and
-structure files.  Every module has the same entry point
+"""The paper's figures 1-9, the protocol trace, the structure along the compression and the
+finite-size trends, one module each (``figN_*.py``, ...), drawn from packing, spectrum,
+ensemble, structure files and tables.  Every module has the same three parts:
 
-    draw(inputs: dict[str, Path], params: dict, stem: Path) -> None
+    SIZE: tuple[float, float]                              # inches
+    read(inputs: dict[str, Path], params: dict) -> dict    # files -> the data it plots
+    draw(fig: matplotlib.figure.Figure, data: dict) -> None  # data -> panels of fig
 
-which writes ``stem.pdf`` and ``stem.png``; what each needs is in its docstring and in
-the workflow's table of figure inputs (rules/figures.smk)."""
+so that reading and plotting are apart (``draw`` works on data of any origin, a test's
+too); :func:`make` joins them and writes ``stem.pdf`` and ``stem.png``.  What each reads is
+in its docstring and in the workflow's table of figure inputs (rules/common.smk)."""
 
 from __future__ import annotations
 
@@ -19,8 +22,14 @@ FIGURES = (
 )
 
 
-def draw(name: str, inputs: dict[str, Path], params: dict, stem: Path) -> None:
-    """Draw figure ``name`` (one of FIGURES)."""
+def make(name: str, inputs: dict[str, Path], params: dict, stem: Path) -> None:
+    """Figure ``name`` (one of FIGURES) from its input files: read, draw, save."""
     if name not in FIGURES:
         raise ValueError(f"unknown figure {name!r}; the figures are {', '.join(FIGURES)}")
-    importlib.import_module(f"{__name__}.{name}").draw(inputs, params, stem)
+    from .common import plt, save_figure
+
+    module = importlib.import_module(f"{__name__}.{name}")
+    data = module.read(inputs, params)
+    fig = plt.figure(figsize=module.SIZE, layout="constrained")
+    module.draw(fig, data)
+    save_figure(fig, stem)

@@ -40,8 +40,9 @@ def log_axes(ax) -> None:
     log_axis(ax.yaxis)
 
 
-def condition_label(ds: xr.Dataset) -> str:
-    a = ds.attrs
+def condition_label(source) -> str:
+    """The condition of a dataset (or of its attributes, a dict)."""
+    a = getattr(source, "attrs", source)
     return f"μ = {a.get('mu')}, model {a.get('model')}, {a.get('protocol')}, N = {a.get('n_particles')}"
 
 
@@ -57,10 +58,15 @@ def power_line(ax, ds: xr.Dataset, k: np.ndarray, y: np.ndarray, name: str, sign
             label=f"{label} = {value:.2f} [{ds.attrs[name + '_low']:.2f}, {ds.attrs[name + '_high']:.2f}]")
 
 
-def chains_panel(ax, packing: Path, title: str) -> None:
+def chains_data(packing: Path) -> dict:
+    """What a force-chain panel draws: the packing's network, its chains and attributes."""
     network = load_network(packing)
-    chains = force_chains(network)
-    attrs = dict(read_packing(packing).attrs)
+    return {"network": network, "chains": force_chains(network), "attrs": dict(read_packing(packing).attrs)}
+
+
+def chains_panel(ax, data: dict, title: str) -> None:
+    """Force chains (chains_data) on ``ax``: contacts with |F| >= mean, width ~ |F|."""
+    network, chains, attrs = data["network"], data["chains"], data["attrs"]
     widths = 0.4 + 1.6 * chains.magnitude / chains.magnitude.max()
     segments = np.stack([chains.start, chains.end], axis=1)
     ax.add_collection(LineCollection(segments, linewidths=widths, colors="k"))

@@ -4,9 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .matrices import matrix_figure
+from .matrices import SIZE, draw_matrix, matrix_data
+
+__all__ = ["SIZE", "draw", "read"]
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+def read(inputs: dict[str, Path], params: dict) -> dict:
     """``inputs["ensemble"]``: an ensemble file."""
-    matrix_figure(inputs["ensemble"], "C_cartesian", "Cartesian stress autocorrelation $C_{ab}(\\mathbf{k})$", stem)
+    return matrix_data(inputs["ensemble"], "C_cartesian", "Cartesian stress autocorrelation $C_{ab}(\\mathbf{k})$")
+
+
+draw = draw_matrix

@@ -7,18 +7,26 @@ from pathlib import Path
 
 from formats.ensemble import read_ensemble
 
-from .common import STRESS, condition_label, log_axis, plt, save_figure
+from .common import STRESS, condition_label, log_axis
 
 PAIRS = ((0, 2), (0, 3), (1, 2), (1, 3))
 STYLES = ("o-", "s--", "^:", "x-.")  # under balance (Eq. mech) the four coincide: distinct markers show it
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+SIZE = (9, 3.6)
+
+
+def read(inputs: dict[str, Path], params: dict) -> dict:
     """``inputs["ensemble"]``: an ensemble file."""
-    ds = read_ensemble(inputs["ensemble"])
+    return {"ensemble": read_ensemble(inputs["ensemble"])}
+
+
+def draw(fig, data: dict) -> None:
+    """(a) the four entries per shell, (b) the same over C_ring_11."""
+    ds = data["ensemble"]
     k = ds["shell_k"].values
     c, e = ds["C_radial_shell"].values, ds["C_radial_shell_error"].values
-    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
+    left, right = fig.subplots(1, 2)
     for (a, b), style in zip(PAIRS, STYLES, strict=True):
         label = f"$\\mathring{{C}}_{{{a + 1}{b + 1}}}$"
         left.errorbar(k, c[a, b], yerr=e[a, b], fmt=style, ms=4, capsize=2, mfc="none", label=label)
@@ -35,4 +43,3 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     right.set_ylabel(r"shell average / $\mathring{C}_{11}$")
     right.set_title("(b) relative to the pressure's", fontsize=9)
     fig.suptitle(f"{condition_label(ds)}, {ds.attrs['n_samples']} samples; error bars: standard errors", fontsize=8)
-    save_figure(fig, stem)

@@ -7,16 +7,24 @@ from pathlib import Path
 
 from formats.ensemble import read_ensemble
 
-from .common import STRESS, condition_label, log_axes, plt, power_line, save_figure
+from .common import STRESS, condition_label, log_axes, power_line
 
 MARKERS = {"frictional": "s", "frictional_B": "o", "frictionless": "^"}
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+SIZE = (9, 3.8)
+
+
+def read(inputs: dict[str, Path], params: dict) -> dict:
     """``inputs``: ensemble files of the roles frictional, frictional_B, frictionless."""
-    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
+    return {role: read_ensemble(inputs[role]) for role in MARKERS}
+
+
+def draw(fig, data: dict) -> None:
+    """(a) C_ring_11 of the three roles with their fits and k^-1, (b) C_ring_44 with friction."""
+    left, right = fig.subplots(1, 2)
     for (role, marker), color in zip(MARKERS.items(), ("C0", "C1", "C2"), strict=True):
-        ds = read_ensemble(inputs[role])
+        ds = data[role]
         k = ds["shell_k"].values
         c, e = ds["C_radial_shell"].values[0, 0], ds["C_radial_shell_error"].values[0, 0]
         left.errorbar(k, c, yerr=e, fmt=marker, ms=3, color=color, capsize=1.5, label=condition_label(ds))
@@ -34,4 +42,3 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     left.set_title("(a) pressure autocorrelation", fontsize=9)
     right.set_ylabel(r"$\mathring{C}_{44}(k)$ [" + f"{STRESS}]$^2$ length$^2$")
     right.set_title("(b) torque-density autocorrelation", fontsize=9)
-    save_figure(fig, stem)

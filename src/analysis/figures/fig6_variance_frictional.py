@@ -4,9 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .variance import variance_figure
+from .variance import SIZE, draw_variance, variance_data
+
+__all__ = ["SIZE", "draw", "read"]
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+def read(inputs: dict[str, Path], params: dict) -> dict:
     """``inputs["ensemble"]``: the frictional ensemble file."""
-    variance_figure(inputs["ensemble"], stem, "Pressure variance on circles, with friction")
+    return variance_data(inputs["ensemble"], "Pressure variance on circles, with friction")
+
+
+draw = draw_variance

@@ -4,9 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .variance import variance_figure
+from .variance import SIZE, draw_variance, variance_data
+
+__all__ = ["SIZE", "draw", "read"]
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+def read(inputs: dict[str, Path], params: dict) -> dict:
     """``inputs["ensemble"]``: the frictionless ensemble file."""
-    variance_figure(inputs["ensemble"], stem, "Pressure variance on circles, without friction")
+    return variance_data(inputs["ensemble"], "Pressure variance on circles, without friction")
+
+
+draw = draw_variance

@@ -4,12 +4,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import chains_panel, plt, save_figure
+from .common import chains_data, chains_panel
+
+SIZE = (9, 4.8)
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+def read(inputs: dict[str, Path], params: dict) -> dict:
     """``inputs["frictional"]``, ``inputs["frictionless"]``: packing files."""
-    fig, axes = plt.subplots(1, 2, figsize=(9, 4.8), constrained_layout=True)
-    chains_panel(axes[0], inputs["frictional"], "(a) with friction")
-    chains_panel(axes[1], inputs["frictionless"], "(b) without friction")
-    save_figure(fig, stem)
+    return {role: chains_data(inputs[role]) for role in ("frictional", "frictionless")}
+
+
+def draw(fig, data: dict) -> None:
+    """(a) with friction, (b) without."""
+    axes = fig.subplots(1, 2)
+    chains_panel(axes[0], data["frictional"], "(a) with friction")
+    chains_panel(axes[1], data["frictionless"], "(b) without friction")

@@ -12,8 +12,6 @@ import numpy as np
 
 from formats.tables import read_csv
 
-from .common import plt, save_figure
-
 PANELS = (("nu_block", r"$\nu$ (11, 12, 21, 22 block)", (1.0, 0.0)),
           ("eta_grid", r"$\eta_{\rm grid}$", (1.0, 2.0)),
           ("torque_alpha", r"torque $\alpha$ of $\mathring{C}_{44} \sim k^{\alpha}$", ()))
@@ -36,14 +34,22 @@ def _rows(path: Path) -> dict[str, list[dict]]:
     return {c: sorted(rows, key=lambda r: int(r["n_particles"])) for c, rows in by_condition.items()}
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
-    """``inputs["exponents"]``: exponents.csv (one row per condition and size).  Intervals
-    are the ensembles' bootstrap intervals; with three sizes or more the trend line weighs
-    each size by the inverse square of its interval's half-width (a rough standard error),
-    and its intercept at 1/sqrt(N) = 0 is given with that weighting's standard error; with
-    two sizes the line through them is drawn dotted, its intercept marked as assumed."""
-    conditions = _rows(inputs["exponents"])
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
+SIZE = (12, 3.8)
+
+
+def read(inputs: dict[str, Path], params: dict) -> dict:
+    """``inputs["exponents"]``: exponents.csv (one row per condition and size)."""
+    return {"conditions": _rows(inputs["exponents"])}
+
+
+def draw(fig, data: dict) -> None:
+    """Each exponent against 1/sqrt(N), per condition.  Intervals are the ensembles'
+    bootstrap intervals; with three sizes or more the trend line weighs each size by the
+    inverse square of its interval's half-width (a rough standard error), and its
+    intercept at 1/sqrt(N) = 0 is given with that weighting's standard error; with two
+    sizes the line through them is drawn dotted, its intercept marked as assumed."""
+    conditions = data["conditions"]
+    axes = fig.subplots(1, 3)
     sizes = sorted({int(r["n_particles"]) for rows in conditions.values() for r in rows})
     for ax, (name, label, references) in zip(axes, PANELS, strict=True):
         for (condition, rows), color in zip(conditions.items(), ("C0", "C1", "C2", "C3", "C4", "C5"), strict=False):
@@ -78,4 +84,3 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     axes[0].set_title("(a) pressure exponent ν", fontsize=9)
     axes[1].set_title("(b) variance exponent η", fontsize=9)
     axes[2].set_title("(c) torque exponent α", fontsize=9)
-    save_figure(fig, stem)

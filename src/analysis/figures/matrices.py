@@ -9,19 +9,28 @@ import numpy as np
 from formats.ensemble import read_ensemble
 from formats.netcdf import model_unit
 
-from .common import condition_label, plt, save_figure
+from .common import condition_label
 
 SIGMA4_SCALE = 3.0  # sigma_4 entries multiplied by 3, as the paper's Figs. 2 and 3 (stated on the colour bar)
 
 
-def matrix_figure(ensemble: Path, name: str, title: str, stem: Path) -> None:
+SIZE = (8, 8)
+
+
+def matrix_data(ensemble: Path, name: str, title: str) -> dict:
+    """The matrix ``name`` (C_cartesian or C_radial) of an ensemble file, with its title."""
     ds = read_ensemble(ensemble)
-    values = ds[name].values.copy()
+    return {"values": ds[name].values, "k": ds["kx"].values, "unit": model_unit(ds[name]), "title": title,
+            "attrs": dict(ds.attrs)}
+
+
+def draw_matrix(fig, data: dict) -> None:
+    """The 16 entries on the k grid, sigma_4 entries scaled by SIGMA4_SCALE as the paper's."""
     factors = np.array([1.0, 1.0, 1.0, SIGMA4_SCALE])
-    values *= factors[:, None, None, None] * factors[None, :, None, None]
-    k = ds["kx"].values
+    values = data["values"] * factors[:, None, None, None] * factors[None, :, None, None]
+    k = data["k"]
     limit = float(np.percentile(np.abs(values), 99.5))
-    fig, axes = plt.subplots(4, 4, figsize=(8, 8), constrained_layout=True)
+    axes = fig.subplots(4, 4)
     for a in range(4):
         for b in range(4):
             ax = axes[a, b]
@@ -34,6 +43,6 @@ def matrix_figure(ensemble: Path, name: str, title: str, stem: Path) -> None:
             if b == 0:
                 ax.set_ylabel(r"$k_y$ [1/length]", fontsize=7)
     fig.colorbar(image, ax=axes, shrink=0.6,
-                 label=f"C [{model_unit(ds[name])}] (entries with σ4 × {SIGMA4_SCALE:g}, as the paper)")
-    fig.suptitle(f"{title} ({condition_label(ds)}, {ds.attrs['n_samples']} samples)", fontsize=9)
-    save_figure(fig, stem)
+                 label=f"C [{data['unit']}] (entries with σ4 × {SIGMA4_SCALE:g}, as the paper)")
+    fig.suptitle(f"{data['title']} ({condition_label(data['attrs'])}, {data['attrs']['n_samples']} samples)",
+                 fontsize=9)

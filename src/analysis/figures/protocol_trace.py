@@ -8,8 +8,6 @@ import numpy as np
 
 from formats.packing import read_packing
 
-from .common import plt, save_figure
-
 
 def _trace(packing: Path) -> tuple[dict, dict[str, np.ndarray]]:
     ds = read_packing(packing)
@@ -17,14 +15,20 @@ def _trace(packing: Path) -> tuple[dict, dict[str, np.ndarray]]:
     return dict(ds.attrs), columns
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
+SIZE = (9, 3.8)
+
+
+def read(inputs: dict[str, Path], params: dict) -> dict:
+    """``inputs``: condition name -> packing file; each packing's attributes and trace."""
+    return {label: _trace(path) for label, path in inputs.items()}
+
+
+def draw(fig, data: dict) -> None:
     """P(phi) and z(phi) along the jamming protocol (the packing files' trace), one line
     per packing: the relaxed states kept (solid), the compression stages (dots), the
-    states a rollback undid (x), the friction switch (star).  ``inputs``: condition name ->
-    packing file."""
-    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
-    for (label, path), color in zip(inputs.items(), ("C0", "C1", "C2", "C3", "C4", "C5"), strict=False):
-        attrs, t = _trace(path)
+    states a rollback undid (x), the friction switch (star)."""
+    left, right = fig.subplots(1, 2)
+    for (label, (attrs, t)), color in zip(data.items(), ("C0", "C1", "C2", "C3", "C4", "C5"), strict=False):
         n, kind = attrs["n_particles"], t["kind"].astype(str)
         z = 2.0 * t["contacts"] / n
         relaxed = np.isin(kind, ("relax", "final", "rollback", "switch"))
@@ -46,4 +50,3 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
     left.legend(fontsize=6)
     left.set_title("(a) pressure along the protocol", fontsize=9)
     right.set_title("(b) coordination along the protocol", fontsize=9)
-    save_figure(fig, stem)

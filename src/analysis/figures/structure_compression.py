@@ -10,7 +10,7 @@ import numpy as np
 from formats.structure import read_structure_file
 
 from ..structure import last_dilute_state, low_k_mean
-from .common import log_axes, plt, save_figure
+from .common import log_axes
 
 
 def _mean_and_error(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -20,17 +20,25 @@ def _mean_and_error(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.nanmean(values, axis=0), error
 
 
-def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
-    """(a) S(k) at the lowest shells (``params["low_shells"]``, the nu window) against the
-    packing fraction, per condition; (b) S(k) and (c) the contact-number spectrum against
-    k at the last saved state before jamming.  Means over the seeds with standard errors.
-    ``inputs``: condition name -> structure file (analysis.structure)."""
-    lo, hi = params["low_shells"]
-    fig, (a, b, c) = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
+SIZE = (12, 3.8)
+
+
+def read(inputs: dict[str, Path], params: dict) -> dict:
+    """``inputs``: condition name -> structure file (analysis.structure);
+    ``params["low_shells"]``: the shells of panel (a) (the nu window)."""
+    return {"low_shells": tuple(params["low_shells"]),
+            "structures": {label: read_structure_file(path) for label, path in inputs.items()}}
+
+
+def draw(fig, data: dict) -> None:
+    """(a) S(k) at the lowest shells against the packing fraction, per condition; (b) S(k)
+    and (c) the contact-number spectrum against k at the last saved state before jamming.
+    Means over the seeds with standard errors."""
+    lo, hi = data["low_shells"]
+    a, b, c = fig.subplots(1, 3)
     styles = (("C0", "o", "-"), ("C1", "s", "--"), ("C2", "^", ":"), ("C3", "v", "-."), ("C4", "D", "-"))
     line_at = None
-    for (label, path), (color, marker, line) in zip(inputs.items(), cycle(styles)):
-        ds = read_structure_file(path)
+    for (label, ds), (color, marker, line) in zip(data["structures"].items(), cycle(styles)):
         tag = f"{label} (μ = {ds.attrs['mu']:g}, {ds.attrs['protocol']})"
         low = low_k_mean(ds["S_density"].values, lo, hi)  # (seed, state); NaN where not reached
         mean, error = _mean_and_error(low)
@@ -62,4 +70,3 @@ def draw(inputs: dict[str, Path], params: dict, stem: Path) -> None:
             ax.axvline(line_at, color="0.7", lw=0.6, ls=":")
     a.legend(fontsize=6)
     b.legend(fontsize=6)
-    save_figure(fig, stem)

@@ -6,13 +6,21 @@ from pathlib import Path
 
 from formats.ensemble import read_ensemble
 
-from .common import STRESS, condition_label, log_axes, plt, power_line, save_figure
+from .common import STRESS, condition_label, log_axes, power_line
+
+SIZE = (4.8, 3.6)
 
 
-def variance_figure(ensemble: Path, stem: Path, title: str) -> None:
-    ds = read_ensemble(ensemble)
+def variance_data(ensemble: Path, title: str) -> dict:
+    """V_P of an ensemble file, with the figure's title."""
+    return {"ensemble": read_ensemble(ensemble), "title": title}
+
+
+def draw_variance(fig, data: dict) -> None:
+    """V_P(R) with its log-slope fit, eta_grid and the R^-2 of normal fluctuations."""
+    ds, title = data["ensemble"], data["title"]
     r, v, e = ds["radius"].values, ds["V_P"].values, ds["V_P_error"].values
-    fig, ax = plt.subplots(figsize=(4.8, 3.6), constrained_layout=True)
+    ax = fig.subplots()
     ax.errorbar(r, v, yerr=e, fmt="o", ms=3, capsize=1.5, label="$V_P(R)$")
     power_line(ax, ds, r, v, "eta", -1.0, "C3", "η (log slope)")
     a = ds.attrs
@@ -23,4 +31,3 @@ def variance_figure(ensemble: Path, stem: Path, title: str) -> None:
     ax.set_ylabel(f"$V_P(R)$ [({STRESS})$^2$]")
     ax.set_title(f"{title}\n({condition_label(ds)}, {ds.attrs['n_samples']} samples)", fontsize=8)
     ax.legend(fontsize=7)
-    save_figure(fig, stem)
