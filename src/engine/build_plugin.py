@@ -105,6 +105,9 @@ def plugin_path(rebuild: bool = False) -> Path:
     if result.returncode != 0:
         os.unlink(tmp)
         raise PluginBuildError(f"compiling the plugin failed:\n{' '.join(cmd)}\n{result.stderr}")
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o755 & ~umask)  # mkstemp's 0600 would keep the library from others on shared storage
     os.replace(tmp, target)
     for stale in BUILD_DIR.glob("hertz_mindlin_2d-*.so"):
         if stale != target:
