@@ -12,6 +12,11 @@ its Hardy spectrum, and writes a JSON record:
 * from the spectrum (kept beside the record as ``spectrum``): the balance residuals of
   Eqs. (div) and (mech) (:mod:`analysis.balance`).
 
+The packing's progress lines go to standard output (the rule's log), and it checkpoints to
+``.{record}.checkpoint/`` beside the record: a run stopped in flight resumes there when
+the point is run again (``resumed`` in the record; its ``wall_seconds`` and
+``cpu_seconds`` then count the last process only, ``packing_wall_seconds`` every process).
+
     python benchmarks/run_point.py --engine-json '{...}' --n 128 --seed 1 --n-max 16 \\
         --spectrum results/benchmarks/runs/.../seed1.spectrum.nc --out results/benchmarks/runs/.../seed1.json
 """
@@ -50,14 +55,16 @@ def sliding_fraction(ds) -> float:
     return float(np.mean(np.abs(ft) >= mu * fn * (1 - 1e-9)))
 
 
-def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spectrum: Path) -> dict:
-    record: dict = {"n_particles": n, "seed": seed, "engine": json.loads(engine_json)}
+def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spectrum: Path,
+        checkpoint: Path) -> dict:
+    record: dict = {"n_particles": n, "seed": seed, "engine": json.loads(engine_json),
+                    "resumed": checkpoint.exists()}
     with tempfile.TemporaryDirectory() as folder:
         packing = Path(folder) / "packing.nc"
         wall, cpu = time.perf_counter(), cpu_seconds()
         try:
             params = parameters_from_args(None, [], engine_json)
-            make_packing(params, n, seed, packing, verbose=False)
+            make_packing(params, n, seed, packing, checkpoint_dir=checkpoint, verbose=True)
         except Exception as error:  # the engine's own message names the cause
             record.update(status="failed", error=str(error).strip().splitlines()[0] if str(error).strip() else
                           type(error).__name__)
@@ -66,6 +73,7 @@ def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spect
             ds = read_packing(packing)
             a = ds.attrs
             record.update(status="ok", md_steps=int(a["md_steps"]), cycles=int(a["compression_cycles"]),
+                          packing_wall_seconds=float(a["wall_seconds"]),
                           packing_fraction=float(a["packing_fraction"]), pressure=float(a["pressure"]),
                           coordination=2.0 * ds.sizes["contact"] / n,
                           jamming_packing_fraction=float(a["jamming_packing_fraction"]),
@@ -91,7 +99,8 @@ def main() -> None:
     parser.add_argument("--spectrum", type=Path, required=True)
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args()
-    record = run(args.engine_json, args.n, args.seed, args.n_max, args.tolerance, args.spectrum)
+    checkpoint = args.out.parent / f".{args.out.stem}.checkpoint"
+    record = run(args.engine_json, args.n, args.seed, args.n_max, args.tolerance, args.spectrum, checkpoint)
     write_text([json.dumps(record, indent=1, sort_keys=True)], args.out)
     print(f"{args.out}: {record['status']} {record.get('error', '')} in {record['wall_seconds']:.1f} s")
 
