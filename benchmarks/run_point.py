@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.packing_checks import contact_components
 from analysis.spectrum_file import make_spectrum_file
 from engine.simulate import make_packing, parameters_from_args
 from formats.packing import read_packing
@@ -48,10 +49,7 @@ def sliding_fraction(ds) -> float:
     mu = float(ds.attrs["mu"])
     if mu == 0 or ds.sizes["contact"] == 0:
         return 0.0
-    branch, force = ds["branch"].values, ds["force"].values
-    normal = branch / np.linalg.norm(branch, axis=1)[:, None]
-    fn = np.sum(force * normal, axis=1)
-    ft = normal[:, 0] * force[:, 1] - normal[:, 1] * force[:, 0]
+    fn, ft = contact_components(ds["branch"].values, ds["force"].values)
     return float(np.mean(np.abs(ft) >= mu * fn * (1 - 1e-9)))
 
 
