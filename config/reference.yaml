@@ -1,7 +1,8 @@
 # The committed reference study (issue 11): the four conditions at N = 1024 and 2048,
-# 16 packings each, with the paper's protocol as config/engine.yaml sets it (compression
-# only from the dilute phi = 0.30 at the paper's rate 5e-4 per unit time, stages of 5e-3,
-# adaptive relaxations and timestep), run on this project's 2-core machine
+# 16 packings each (and a reduced rolling-law sensitivity ensemble, below), with the
+# paper's protocol as config/engine.yaml sets it (compression only from the dilute
+# phi = 0.30 at the paper's rate 5e-4 per unit time, stages of 5e-3, adaptive relaxations
+# and timestep), run on this project's 2-core machine
 # (scripts/reference_study.sh) and its packings, ensembles, structure files, tables and
 # figures committed under results/reference/ as they complete.  Once they are,
 #     ./study.sh --configfile config/reference.yaml
@@ -23,6 +24,11 @@ conditions:
   - {name: frictional_B, mu: 1.0, model: B, protocol: standard}
   - {name: frictionless, mu: 0.0, model: A, protocol: standard}
   - {name: switch, mu: 1.0, model: A, protocol: friction_switch}
+  # the rolling-law sensitivity (issue 11): frictional_A with LAMMPS's convention instead of
+  # Eq. (rotation), seeds 1-8 (seed-paired with frictional_A) at the largest N only; the
+  # issue's N = 4096 is beyond this run's budget (N = 2048 is its largest size)
+  - {name: frictional_A_radius_weighted, mu: 1.0, model: A, protocol: standard, rolling: radius_weighted,
+     sizes: [2048], samples: 8}
 sizes: [1024, 2048]
 samples: 16
 results: results/reference

@@ -8,7 +8,10 @@ properties:
     type: object
     default: {}
   conditions:
-    description: the ensembles to simulate; each is a friction coefficient, a contact model and a protocol
+    description: >-
+      the ensembles to simulate; each is a friction coefficient, a contact model and a protocol,
+      optionally a rolling convention (a sensitivity test: the engine section's otherwise) and
+      fewer sizes or samples than the study's (a reduced ensemble)
     type: array
     minItems: 1
     items:
@@ -20,6 +23,20 @@ properties:
         mu: {type: number, minimum: 0}
         model: {type: string, enum: [A, B]}
         protocol: {type: string, enum: [standard, friction_switch]}
+        rolling:
+          description: "rolling convention of this condition's contact law (config/engine.yaml: rolling)"
+          type: string
+          enum: [paper, radius_weighted]
+        sizes:
+          description: "this condition's sizes, some of the study's sizes (default: all of them)"
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: integer, minimum: 16, multipleOf: 2}
+        samples:
+          description: "this condition's packings per size, seeds 1..samples (default: the study's samples)"
+          type: integer
+          minimum: 2
   sizes:
     description: numbers of disks N (even)
     type: array

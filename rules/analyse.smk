@@ -24,7 +24,7 @@ rule spectrum:
 rule ensemble:
     """Correlation matrices, V_P(R), exponents and transforms of one condition and size."""
     input:
-        lambda w: [spectrum_path(w.condition, w.n, seed) for seed in SEEDS],
+        lambda w: [spectrum_path(w.condition, w.n, seed) for seed in condition_seeds(w.condition)],
     output:
         ensemble_path("{condition}", "{n}"),
     params:
@@ -49,7 +49,7 @@ rule structure:
     """S(k) and the contact-number spectrum along the compression (analysis.structure):
     the states saved in the packing files' `structure` dimension, then the jammed packing."""
     input:
-        lambda w: [packing_path(w.condition, w.n, seed) for seed in SEEDS],
+        lambda w: condition_packings(w.condition, w.n),
     output:
         structure_path("{condition}", "{n}"),
     params:

@@ -151,7 +151,7 @@ rule bench_large_n:
 rule bench_samples:
     """Interval widths of nu and eta against the number of samples (the study's own spectra)."""
     input:
-        spectra=lambda w: [spectrum_path(role("frictional"), int(w.size), s) for s in SEEDS],
+        spectra=lambda w: [spectrum_path(role("frictional"), int(w.size), s) for s in condition_seeds(role("frictional"))],
         code="benchmarks/samples_width.py",
     output:
         f"{BENCH_DIR}/samples_N{{size}}.csv",
@@ -182,11 +182,10 @@ rule bench_study_rules:
     params:
         rules_dir=f"{RESULTS}/benchmarks/rules",
         # this study's jobs only (the folder may hold files of earlier configurations)
-        files=[f"{RESULTS}/benchmarks/rules/packing/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES
-               for s in SEEDS]
-        + [f"{RESULTS}/benchmarks/rules/spectrum/{c}/N{n}/seed{s}.tsv" for c in CONDITIONS for n in SIZES for s in SEEDS]
-        + [f"{RESULTS}/benchmarks/rules/ensemble/{c}/N{n}.tsv" for c in CONDITIONS for n in SIZES]
-        + [f"{RESULTS}/benchmarks/rules/structure/{c}/N{LARGEST}.tsv" for c in CONDITIONS]
+        files=[f"{RESULTS}/benchmarks/rules/{job}/{c}/N{n}/seed{s}.tsv" for job in ("packing", "spectrum")
+               for c, n in condition_runs() for s in condition_seeds(c)]
+        + [f"{RESULTS}/benchmarks/rules/ensemble/{c}/N{n}.tsv" for c, n in condition_runs()]
+        + [f"{RESULTS}/benchmarks/rules/structure/{c}/N{max(condition_sizes(c))}.tsv" for c in CONDITIONS]
         + [f"{RESULTS}/benchmarks/rules/tables/{t}.tsv" for t in ("packings_table", "exponents_table", "claims",
                                                                   "provenance")]
         + [f"{RESULTS}/benchmarks/rules/figures/{f}.tsv" for f in FIGURE_INPUTS],

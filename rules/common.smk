@@ -14,7 +14,6 @@ STUDY_ENV = "../envs/study.yaml"
 
 CONDITIONS = {c["name"]: c for c in config["conditions"]}
 SIZES = [int(n) for n in config["sizes"]]
-SEEDS = list(range(1, int(config["samples"]) + 1))
 ANALYSIS = config["analysis"]  # validated: the schema filled every default
 RESULTS = config["results"]  # the folder of every output (config `results`)
 ROLES = config["figures"]
@@ -26,6 +25,26 @@ wildcard_constraints:
     n=r"\d+",
     seed=r"\d+",
     figure="|".join(FIGURES),
+
+
+def condition_sizes(condition):
+    """The sizes N of a condition: its own `sizes` (some of the study's), else the study's."""
+    return sorted(int(n) for n in CONDITIONS[condition].get("sizes", SIZES))
+
+
+def condition_seeds(condition):
+    """The seeds of a condition's packings at each of its sizes: 1..samples (its own
+    `samples`, else the study's); conditions that share a seed share its start state."""
+    return list(range(1, int(CONDITIONS[condition].get("samples", config["samples"])) + 1))
+
+
+def condition_runs():
+    """Every (condition, N) ensemble of the study."""
+    return [(c, n) for c in CONDITIONS for n in condition_sizes(c)]
+
+
+def condition_packings(condition, n):
+    return [packing_path(condition, n, seed) for seed in condition_seeds(condition)]
 
 
 def missing_roles(names):
@@ -95,9 +114,10 @@ def workflow_engine(settings):
 
 def condition_engine(condition):
     """A condition's engine parameters: the study's `engine:` overrides, then the
-    condition's mu, model and protocol."""
+    condition's mu, model and protocol, and its rolling convention where it gives one."""
     c = CONDITIONS[condition]
-    return workflow_engine(config["engine"] | {"mu": c["mu"], "model": c["model"], "protocol": c["protocol"]})
+    own = {key: c[key] for key in ("mu", "model", "protocol", "rolling") if key in c}
+    return workflow_engine(config["engine"] | own)
 
 
 def check_conditions_and_roles():
@@ -111,6 +131,14 @@ def check_conditions_and_roles():
         if condition not in CONDITIONS:
             raise ValueError(f"config figures.{role_name} = {condition!r} is not one of the conditions "
                              f"{sorted(CONDITIONS)}")
+    for name, c in CONDITIONS.items():
+        foreign = sorted(set(condition_sizes(name)) - set(SIZES))
+        if foreign:
+            raise ValueError(f"config conditions: {name}.sizes holds N = {foreign[0]}, not one of the study's "
+                             f"sizes {SIZES}")
+        if "sizes" in c and name in ROLES.values():
+            raise ValueError(f"config conditions: {name}.sizes: {name} plays a role of the paper's figures and "
+                             f"claims (config figures:), which need every size of the study")
 
 
 def check_engine_section():
@@ -134,6 +162,22 @@ def check_fit_windows():
 check_conditions_and_roles()
 check_engine_section()
 ENGINE = {name: condition_engine(name) for name in CONDITIONS}
+
+
+def rolling_sensitivity():
+    """{condition: N} for the conditions whose engine parameters differ from the
+    frictional role's in the rolling convention alone (a sensitivity test, claims.md),
+    at the largest N of the condition."""
+    reference = ROLES["frictional"]
+    if reference not in ENGINE:
+        return {}
+    same = {key: value for key, value in ENGINE[reference].items() if key != "rolling"}
+    return {name: max(condition_sizes(name)) for name, engine in ENGINE.items()
+            if engine["rolling"] != ENGINE[reference]["rolling"]
+            and {key: value for key, value in engine.items() if key != "rolling"} == same}
+
+
+ROLLING_SENSITIVITY = rolling_sensitivity()
 
 
 def plugin_digest():
@@ -178,8 +222,9 @@ def figure_inputs():
             print(f"skipping {figure}: no condition plays {', '.join(missing)} (config figures:)", file=sys.stderr)
             continue
         available[figure] = {name: path(ROLES[r]) for name, (r, path) in inputs.items()}
-    available["protocol_trace"] = {name: packing_path(name, largest, 1) for name in CONDITIONS}
-    available["structure_compression"] = {name: structure_path(name, largest) for name in CONDITIONS}
+    available["protocol_trace"] = {name: packing_path(name, max(condition_sizes(name)), 1) for name in CONDITIONS}
+    available["structure_compression"] = {name: structure_path(name, max(condition_sizes(name)))
+                                          for name in CONDITIONS}
     if len(SIZES) >= 2:
         available["finite_size"] = {"exponents": summary_path("exponents.csv")}
     else:

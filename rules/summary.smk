@@ -4,11 +4,11 @@
 rule packings_table:
     """One row per packing: condition, N, seed, P, phi, phi_J, residuals, cost, spectrum path."""
     input:
-        [packing_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+        [packing_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c)],
     output:
         summary_path("packings.csv"),
     params:
-        spectra=[spectrum_path(c, n, s) for c in CONDITIONS for n in SIZES for s in SEEDS],
+        spectra=[spectrum_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c)],
     log:
         f"{RESULTS}/logs/tables/packings_table.log",
     benchmark:
@@ -22,11 +22,11 @@ rule packings_table:
 rule exponents_table:
     """One row per condition and size: nu, eta (log slope and grid model), alpha, with intervals."""
     input:
-        [ensemble_path(c, n) for c in CONDITIONS for n in SIZES],
+        [ensemble_path(c, n) for c, n in condition_runs()],
     output:
         summary_path("exponents.csv"),
     params:
-        conditions=[c for c in CONDITIONS for n in SIZES],
+        conditions=[c for c, n in condition_runs()],
     log:
         f"{RESULTS}/logs/tables/exponents_table.log",
     benchmark:
@@ -53,6 +53,9 @@ else:
             structure_frictional=structure_path(role("frictional"), LARGEST),
             structure_frictionless=structure_path(role("frictionless"), LARGEST),
             packings=rules.packings_table.output[0],
+            # the rolling-convention sensitivity: each such condition and the frictional role at its N
+            **{f"rolling_{c}": ensemble_path(c, n) for c, n in ROLLING_SENSITIVITY.items()},
+            **{f"rolling_reference_{c}": ensemble_path(role("frictional"), n) for c, n in ROLLING_SENSITIVITY.items()},
         output:
             report(summary_path("claims.md"), category="Tables", caption="../docs/report/claims.rst"),
         params:
@@ -60,6 +63,7 @@ else:
             resamples=ANALYSIS["resamples"],
             low_shells=ANALYSIS["nu_shells"],
             roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
+            rolling_sensitivity=sorted(ROLLING_SENSITIVITY),
         log:
             f"{RESULTS}/logs/tables/claims.log",
         benchmark:

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -11,6 +14,7 @@ from analysis.verdicts import (
     SUPPORTED,
     UNDECIDED,
     anomalous_pressure,
+    convention_insensitive,
     difference,
     dilute_density_excess,
     exponent_near,
@@ -94,3 +98,43 @@ def test_paired_difference_removes_the_shared_seed_effect():
 def test_dilute_density_excess(interval, pairs, verdict):
     """ln S ratios: an excess must be at least 20 % (ln 1.2 = 0.18) with confidence."""
     assert dilute_density_excess((*interval, pairs), 0.7, (1, 4)).verdict == verdict
+
+
+@pytest.mark.parametrize("contrast, verdict", [
+    ((0.05, -0.2, 0.3, 8), SUPPORTED),  # no change of 0.5 or more
+    ((0.4, 0.1, 0.7, 8), CONTRADICTED),  # the convention changes nu
+    ((-0.3, -0.5, -0.1, 8), CONTRADICTED),
+    ((0.1, -0.4, 0.6, 8), UNDECIDED),  # holds 0, and a change of 0.5
+    ((0.0, -0.1, 0.1, 3), UNDECIDED),  # too few pairs
+])
+def test_convention_insensitive(contrast, verdict):
+    assert convention_insensitive(contrast, "claim", "supported (a); supported (b)").verdict == verdict
+
+
+def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
+    """The claims' sensitivity section on synthetic ensembles: one of the same packings
+    (a difference of exactly 0 over the shared seeds: supported), one sharing 3 seeds
+    (undecided: too few pairs), one sharing none."""
+    from analysis.ensemble import ensemble_dataset
+    from analysis.summary import rolling_sensitivity_lines
+    from test_ensemble import RADII, spectra
+
+    def ensemble(seeds: list[int], name: str) -> Path:
+        samples = spectra(len(seeds), seed=4)
+        for ds, seed in zip(samples, seeds, strict=True):
+            ds.attrs["seed"] = seed
+        path = tmp_path / f"{name}.nc"
+        ensemble_dataset(samples, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+                         resamples=200).to_netcdf(path)
+        return path
+
+    reference = ensemble(list(range(1, 9)), "reference")
+    lines = rolling_sensitivity_lines({"same": (ensemble(list(range(1, 9)), "same"), reference),
+                                       "few": (ensemble([1, 2, 3], "few"), reference),
+                                       "none": (ensemble([20, 21], "none"), reference)},
+                                      "frictional_A", 0.95, 200)
+    rows = {line.split(":")[1].split(" against")[0].strip(): line for line in lines if line.startswith("| the rolling")}
+    assert re.search(r"Δν_block = -?0\.00 \[-?0\.00, -?0\.00\] \(seed-paired, 8 pairs\)", rows["same"])
+    assert "**supported**" in rows["same"]
+    assert "3 pairs" in rows["few"] and "**undecided**" in rows["few"]
+    assert "no seed the two ensembles share" in rows["none"]

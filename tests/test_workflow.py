@@ -264,6 +264,43 @@ def test_a_config_the_schema_cannot_judge_fails_before_any_job_naming_the_key(pr
     assert not (project / "results").exists()
 
 
+def test_a_reduced_sensitivity_condition_runs_its_own_sizes_and_seeds(project):
+    """A condition with its own rolling convention, sizes and samples: its packings are
+    those (seeds 1..2 at N = 64 only, with rolling radius_weighted), and the claims compare
+    it with the frictional role at that N (it differs from it in the rolling law alone)."""
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["sizes"] = [32, 64]
+    study["conditions"].append({"name": "rolled", "mu": 1.0, "model": "A", "protocol": "standard",
+                                "rolling": "radius_weighted", "sizes": [64], "samples": 2})
+    (project / "sensitivity.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "-p", "--configfile", "sensitivity.yaml")
+    out = result.stdout
+    rolled = sorted(set(re.findall(r"results/packings/rolled/N\d+/seed\d+\.nc", out)))
+    assert rolled == ["results/packings/rolled/N64/seed1.nc", "results/packings/rolled/N64/seed2.nc"]
+    command = out[out.index("--out results/packings/rolled/N64/seed1.nc") - 3000:
+                  out.index("--out results/packings/rolled/N64/seed1.nc")]
+    assert '"rolling": "radius_weighted"' in command.split("--engine-json")[-1]
+    claims = out[out.index("rule claims:"):]
+    claims = claims[:claims.index("output:")]
+    assert "results/ensembles/rolled/N64.nc" in claims and "results/ensembles/frictional_A/N64.nc" in claims
+    assert "results/packings/frictional_A/N32/seed3.nc" in out  # the others keep the study's sizes and samples
+
+
+@pytest.mark.parametrize("condition,message", [
+    ({"name": "x", "mu": 1.0, "model": "A", "protocol": "standard", "sizes": [128]},
+     "config conditions: x.sizes holds N = 128, not one of the study's sizes [64]"),
+    ({"name": "frictional_A", "mu": 1.0, "model": "A", "protocol": "standard", "sizes": [64]},
+     "config conditions: frictional_A.sizes: frictional_A plays a role of the paper's figures"),
+])
+def test_a_condition_of_other_sizes_is_refused_before_any_job(project, condition, message):
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["conditions"] = [c for c in study["conditions"] if c["name"] != condition["name"]] + [condition]
+    (project / "bad_condition.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "--configfile", "bad_condition.yaml", check=False)
+    assert result.returncode != 0 and message in result.stdout + result.stderr
+    assert not (project / "results").exists()
+
+
 def test_sizes_on_the_command_line_are_read_as_integers(project):
     """Snakemake hands `--config sizes=[64,128]` over as strings; the workflow reads them as N."""
     result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--config", "sizes=[64,128]")

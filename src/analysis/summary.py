@@ -24,6 +24,8 @@ from .verdicts import (
     SUPPORTED,
     UNDECIDED,
     Verdict,
+    anomalous_pressure,
+    convention_insensitive,
     dilute_density_excess,
     identity_violations,
     paper_verdicts,
@@ -73,25 +75,54 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     write_csv(rows, EXPONENT_COLUMNS, out)
 
 
-def switch_contrast(switch: xr.Dataset, standard: xr.Dataset, confidence: float,
-                    resamples: int) -> tuple[float, float, float, int] | None:
-    """nu_block(switch) - nu_block(standard), seed-paired (the two protocols share seeds and
-    start states), with its bootstrap interval and the number of pairs; None where the
-    ensembles lack per-sample rows or share fewer than 2 seeds."""
+def paired_nu_block_difference(first: xr.Dataset, second: xr.Dataset, confidence: float,
+                               resamples: int) -> tuple[float, float, float, int] | None:
+    """nu_block(first) - nu_block(second), seed-paired over the seeds both ensembles hold
+    (conditions that share seeds share their start states: the friction switch against the
+    standard protocol, one rolling law against the other), with its bootstrap interval and
+    the number of pairs; None where the ensembles lack per-sample rows or share fewer than
+    2 seeds."""
     name = "C_pressure_block_per_sample"
-    if name not in switch or name not in standard:
+    if name not in first or name not in second:
         return None
-    seeds_a, seeds_b = list(switch["sample_seed"].values), list(standard["sample_seed"].values)
+    seeds_a, seeds_b = list(first["sample_seed"].values), list(second["sample_seed"].values)
     common = sorted((set(seeds_a) & set(seeds_b)) - {-1})
     if len(common) < 2:
         return None
-    rows_a = switch[name].values[[seeds_a.index(s) for s in common]]
-    rows_b = standard[name].values[[seeds_b.index(s) for s in common]]
+    rows_a = first[name].values[[seeds_a.index(s) for s in common]]
+    rows_b = second[name].values[[seeds_b.index(s) for s in common]]
     value, low, high = paired_exponent_difference(
-        (switch["shell_k"].values, rows_a, tuple(switch.attrs["nu_block_window"])),
-        (standard["shell_k"].values, rows_b, tuple(standard.attrs["nu_block_window"])),
+        (first["shell_k"].values, rows_a, tuple(first.attrs["nu_block_window"])),
+        (second["shell_k"].values, rows_b, tuple(second.attrs["nu_block_window"])),
         confidence=confidence, resamples=resamples)
     return value, low, high, len(common)
+
+
+def rolling_sensitivity_lines(sensitivity: dict[str, tuple[Path, Path]], reference: str, confidence: float,
+                              resamples: int) -> list[str]:
+    """Markdown: for each condition that differs from the frictional role (``reference``,
+    its name) only in its rolling convention (``sensitivity``: condition -> (its ensemble,
+    the reference's at the same N)), whether the convention changes nu_block
+    (analysis.verdicts.convention_insensitive)."""
+    lines = ["", "## Sensitivity: the rolling convention", "",
+             "The paper writes the tangential velocity and torques with the lever |r_ij|/2 on both grains "
+             "(Eq. rotation) but says it ran LAMMPS/LIGGGHTS, whose granular pair styles use R_i ω_i + R_j ω_j and "
+             "the levers R_i, R_j (`rolling: radius_weighted`). Each row compares one such condition with the "
+             "frictional one, seed by seed (same seeds, same start states).", "",
+             "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
+    for condition, (changed_path, reference_path) in sensitivity.items():
+        changed, standard = read_ensemble(changed_path), read_ensemble(reference_path)
+        contrast = paired_nu_block_difference(changed, standard, confidence, resamples)
+        n = int(changed.attrs["n_particles"])
+        claim = f"the rolling convention leaves ν as it is: {condition} against {reference}, N = {n}"
+        if contrast is None:
+            lines.append(f"| {claim} | no seed the two ensembles share | — | — | — |")
+            continue
+        anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name})"
+                            for name, ds in ((reference, standard), (condition, changed)))
+        v = convention_insensitive(contrast, claim, anomaly)
+        lines.append(f"| {v.claim} | {v.statistic} | {v.test} | **{v.verdict}** | {v.reason} |")
+    return lines
 
 
 def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, int], confidence: float,
@@ -159,19 +190,22 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
 
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
                     structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
-                    packings_csv: Path | None = None) -> None:
+                    packings_csv: Path | None = None,
+                    sensitivity: dict[str, tuple[Path, Path]] | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
     ``ensembles``: condition name -> ensemble file; ``roles``: frictional, frictional_B,
-    frictionless, switch -> condition name."""
+    frictionless, switch -> condition name; ``sensitivity``: the conditions that differ
+    from the frictional role only in the rolling convention -> (their ensemble at their
+    largest N, the frictional role's at that N)."""
     data = {condition: read_ensemble(path) for condition, path in ensembles.items()}
     by_role = {role: data[condition] for role, condition in roles.items()}
     frictional = by_role["frictional"]
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
     verdicts = paper_verdicts(*(dict(by_role[r].attrs) for r in ("frictional", "frictional_B", "frictionless",
                                                                    "switch")), shells, confidence,
-                              switch_contrast(by_role["switch"], frictional, confidence, resamples))
+                              paired_nu_block_difference(by_role["switch"], frictional, confidence, resamples))
     counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED)}
     anomaly = verdicts[0].verdict
     sizes = sorted({int(ds.attrs["n_particles"]) for ds in by_role.values()})
@@ -206,6 +240,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                   "against switch. A verdict here does not decide Sec. IV.D.", "",
                   "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|",
                   f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
+    if sensitivity:
+        lines += rolling_sensitivity_lines(sensitivity, roles["frictional"], confidence, resamples)
     if packings_csv is not None:
         lines += packing_statistics_lines(packings_csv, roles, max(sizes), confidence)
     lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",

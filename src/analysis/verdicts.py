@@ -107,6 +107,26 @@ def paired_difference(contrast: tuple[float, float, float, int], symbol: str, cl
     return _signed_difference(claim, statistic, test, delta, low, high, expected_sign)
 
 
+def convention_insensitive(contrast: tuple[float, float, float, int], claim: str, anomaly: str) -> Verdict:
+    """A convention of the contact law (the rolling law, Eq. rotation against LAMMPS's)
+    leaves nu_block as it is: the seed-paired difference (value, low, high, pairs) holds 0
+    and excludes any change of SMALLEST_ANOMALY or more (supported), excludes 0
+    (contradicted), or neither (undecided); ``anomaly``: the two ensembles' own anomaly
+    verdicts, for the statistic."""
+    delta, low, high, pairs = contrast
+    statistic = _text("Δν_block", delta, low, high) + f" (seed-paired, {pairs} pairs); anomaly verdicts: {anomaly}"
+    test = (f"paired interval holds 0 within ±{SMALLEST_ANOMALY:g}: supported; excludes 0: contradicted")
+    if pairs < FEW_PAIRS:
+        return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
+    if low > 0 or high < 0:
+        return Verdict(claim, statistic, test, CONTRADICTED, "the difference excludes 0: the convention changes ν")
+    if -SMALLEST_ANOMALY < low and high < SMALLEST_ANOMALY:
+        return Verdict(claim, statistic, test, SUPPORTED,
+                       f"the interval excludes any change of {SMALLEST_ANOMALY:g} or more (half the paper's ν)")
+    return Verdict(claim, statistic, test, UNDECIDED,
+                   f"the interval holds 0 and also changes of {SMALLEST_ANOMALY:g} or more")
+
+
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) -> Verdict:
     """Eq. (axial3): the 13, 14, 23, 24 radial entries vanish at every shell.  Bonferroni:
     the largest |z| of the 4 x n_shell entries against the two-sided normal quantile at
