@@ -136,7 +136,7 @@ def check_conditions_and_roles():
         if foreign:
             raise ValueError(f"config conditions: {name}.sizes holds N = {foreign[0]}, not one of the study's "
                              f"sizes {SIZES}")
-        if "sizes" in c and name in ROLES.values():
+        if condition_sizes(name) != sorted(SIZES) and name in ROLES.values():
             raise ValueError(f"config conditions: {name}.sizes: {name} plays a role of the paper's figures and "
                              f"claims (config figures:), which need every size of the study")
 
@@ -165,16 +165,23 @@ ENGINE = {name: condition_engine(name) for name in CONDITIONS}
 
 
 def rolling_sensitivity():
-    """{condition: N} for the conditions whose engine parameters differ from the
-    frictional role's in the rolling convention alone (a sensitivity test, claims.md),
-    at the largest N of the condition."""
-    reference = ROLES["frictional"]
-    if reference not in ENGINE:
-        return {}
-    same = {key: value for key, value in ENGINE[reference].items() if key != "rolling"}
-    return {name: max(condition_sizes(name)) for name, engine in ENGINE.items()
-            if engine["rolling"] != ENGINE[reference]["rolling"]
-            and {key: value for key, value in engine.items() if key != "rolling"} == same}
+    """{condition: (role condition, N)} for each condition outside the roles whose engine
+    parameters differ from a role's condition's in the rolling convention alone (a
+    sensitivity test, claims.md), at the largest N of the condition; a condition whose
+    parameters equal a role condition's is the same packings under another name (said)."""
+    roles = [name for name in dict.fromkeys(ROLES.values()) if name in ENGINE]
+    found = {}
+    for name, engine in ENGINE.items():
+        if name in roles:
+            continue
+        rest = {key: value for key, value in engine.items() if key != "rolling"}
+        for reference in roles:
+            if engine == ENGINE[reference]:
+                print(f"note: condition {name} has the engine parameters of {reference}: the same packings "
+                      "under another name", file=sys.stderr)
+            elif rest == {key: value for key, value in ENGINE[reference].items() if key != "rolling"}:
+                found[name] = (reference, max(condition_sizes(name)))
+    return found
 
 
 ROLLING_SENSITIVITY = rolling_sensitivity()

@@ -53,9 +53,9 @@ else:
             structure_frictional=structure_path(role("frictional"), LARGEST),
             structure_frictionless=structure_path(role("frictionless"), LARGEST),
             packings=rules.packings_table.output[0],
-            # the rolling-convention sensitivity: each such condition and the frictional role at its N
-            **{f"rolling_{c}": ensemble_path(c, n) for c, n in ROLLING_SENSITIVITY.items()},
-            **{f"rolling_reference_{c}": ensemble_path(role("frictional"), n) for c, n in ROLLING_SENSITIVITY.items()},
+            # the rolling-convention sensitivity: each such condition and the role condition it varies, at its N
+            **{f"rolling_{c}": ensemble_path(c, n) for c, (_, n) in ROLLING_SENSITIVITY.items()},
+            **{f"rolling_reference_{c}": ensemble_path(r, n) for c, (r, n) in ROLLING_SENSITIVITY.items()},
         output:
             report(summary_path("claims.md"), category="Tables", caption="../docs/report/claims.rst"),
         params:
@@ -63,7 +63,7 @@ else:
             resamples=ANALYSIS["resamples"],
             low_shells=ANALYSIS["nu_shells"],
             roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
-            rolling_sensitivity=sorted(ROLLING_SENSITIVITY),
+            rolling_sensitivity={c: r for c, (r, _) in ROLLING_SENSITIVITY.items()},
         log:
             f"{RESULTS}/logs/tables/claims.log",
         benchmark:

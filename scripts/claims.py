@@ -7,8 +7,8 @@ from analysis.summary import claims_markdown
 roles = snakemake.params.roles  # noqa: F821
 ensembles = {roles[name]: snakemake.input[name] for name in roles}  # noqa: F821
 structures = {name: snakemake.input[f"structure_{name}"] for name in ("frictional", "frictionless")}  # noqa: F821
-sensitivity = {c: (snakemake.input[f"rolling_{c}"], snakemake.input[f"rolling_reference_{c}"])  # noqa: F821
-               for c in snakemake.params.rolling_sensitivity}  # noqa: F821
+sensitivity = {c: (snakemake.input[f"rolling_{c}"], snakemake.input[f"rolling_reference_{c}"], reference)  # noqa: F821
+               for c, reference in snakemake.params.rolling_sensitivity.items()}  # noqa: F821
 claims_markdown(ensembles, roles, snakemake.output[0], snakemake.params.confidence, structures,  # noqa: F821
                 tuple(snakemake.params.low_shells), snakemake.params.resamples,  # noqa: F821
                 snakemake.input.packings, sensitivity)  # noqa: F821

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from analysis.fits import paired_mean_difference
 from analysis.verdicts import (
@@ -102,39 +103,59 @@ def test_dilute_density_excess(interval, pairs, verdict):
 
 @pytest.mark.parametrize("contrast, verdict", [
     ((0.05, -0.2, 0.3, 8), SUPPORTED),  # no change of 0.5 or more
-    ((0.4, 0.1, 0.7, 8), CONTRADICTED),  # the convention changes nu
-    ((-0.3, -0.5, -0.1, 8), CONTRADICTED),
-    ((0.1, -0.4, 0.6, 8), UNDECIDED),  # holds 0, and a change of 0.5
+    ((0.05, 0.01, 0.1, 8), SUPPORTED),  # significant but small: no change worth the name
+    ((0.1, -0.5, 0.3, 8), UNDECIDED),  # reaches a change of 0.5
+    ((0.8, 0.55, 1.1, 8), CONTRADICTED),  # excludes every change below 0.5
+    ((-0.9, -1.2, -0.5, 8), CONTRADICTED),
+    ((0.4, 0.1, 0.7, 8), UNDECIDED),  # a change, of unknown size
     ((0.0, -0.1, 0.1, 3), UNDECIDED),  # too few pairs
+    ((0.0, float("nan"), float("nan"), 8), UNDECIDED),  # no finite bootstrap draw
 ])
 def test_convention_insensitive(contrast, verdict):
     assert convention_insensitive(contrast, "claim", "supported (a); supported (b)").verdict == verdict
 
 
 def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
-    """The claims' sensitivity section on synthetic ensembles: one of the same packings
-    (a difference of exactly 0 over the shared seeds: supported), one sharing 3 seeds
-    (undecided: too few pairs), one sharing none."""
+    """The claims' sensitivity section on synthetic ensembles of known answer: the same
+    packings stored in another seed order (paired by seed, not by position: a difference
+    of exactly 0, supported); the same packings with C_11 steepened by k^-1 (nu_block
+    larger by 1 in every pair: contradicted); one sharing 3 seeds (undecided: too few
+    pairs), one sharing none."""
     from analysis.ensemble import ensemble_dataset
     from analysis.summary import rolling_sensitivity_lines
     from test_ensemble import RADII, spectra
 
-    def ensemble(seeds: list[int], name: str) -> Path:
-        samples = spectra(len(seeds), seed=4)
-        for ds, seed in zip(samples, seeds, strict=True):
-            ds.attrs["seed"] = seed
+    samples = spectra(8, seed=4)
+
+    def ensemble(order: list[int], name: str, steepen: bool = False, offset: int = 0) -> Path:
+        chosen = []
+        for index in order:
+            ds = samples[index - 1].copy(deep=True)
+            ds.attrs["seed"] = index + offset
+            if steepen:  # every stress component times 1/|k|: C_ab ~ k^-1 more (k = 0 left out)
+                k = np.hypot(*np.meshgrid(ds["kx"].values, ds["ky"].values, indexing="ij"))
+                factor = np.where(k > 0, 1.0 / np.where(k > 0, k, 1.0), 1.0) ** 0.5
+                for var in ds.data_vars:
+                    if {"kx", "ky"} <= set(ds[var].dims):
+                        ds[var] = ds[var] * xr.DataArray(factor, dims=("kx", "ky"))
+            chosen.append(ds)
         path = tmp_path / f"{name}.nc"
-        ensemble_dataset(samples, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+        ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
                          resamples=200).to_netcdf(path)
         return path
 
     reference = ensemble(list(range(1, 9)), "reference")
-    lines = rolling_sensitivity_lines({"same": (ensemble(list(range(1, 9)), "same"), reference),
-                                       "few": (ensemble([1, 2, 3], "few"), reference),
-                                       "none": (ensemble([20, 21], "none"), reference)},
-                                      "frictional_A", 0.95, 200)
+    lines = rolling_sensitivity_lines({"same": (ensemble(list(range(8, 0, -1)), "same"), reference, "frictional_A"),
+                                       "steep": (ensemble(list(range(1, 9)), "steep", True), reference,
+                                                 "frictional_A"),
+                                       "few": (ensemble([1, 2, 3], "few"), reference, "frictional_A"),
+                                       "none": (ensemble([1, 2], "none"), ensemble([1, 2], "other", offset=10),
+                                                "x")},
+                                      0.95, 200)
     rows = {line.split(":")[1].split(" against")[0].strip(): line for line in lines if line.startswith("| the rolling")}
     assert re.search(r"Δν_block = -?0\.00 \[-?0\.00, -?0\.00\] \(seed-paired, 8 pairs\)", rows["same"])
-    assert "**supported**" in rows["same"]
+    assert "**supported**" in rows["same"] and "8 samples" in rows["same"] and "unpaired" in rows["same"]
+    delta, low, high = map(float, re.search(r"Δν_block = (\S+) \[(\S+), (\S+)\] \(seed", rows["steep"]).groups())
+    assert abs(delta - 1) < 0.05 and high - low < 0.1 and "**contradicted**" in rows["steep"]
     assert "3 pairs" in rows["few"] and "**undecided**" in rows["few"]
     assert "no seed the two ensembles share" in rows["none"]

@@ -272,6 +272,9 @@ def test_a_reduced_sensitivity_condition_runs_its_own_sizes_and_seeds(project):
     study["sizes"] = [32, 64]
     study["conditions"].append({"name": "rolled", "mu": 1.0, "model": "A", "protocol": "standard",
                                 "rolling": "radius_weighted", "sizes": [64], "samples": 2})
+    # differs from every role in more than the rolling law: no sensitivity row
+    study["conditions"].append({"name": "other", "mu": 0.5, "model": "A", "protocol": "standard",
+                                "rolling": "radius_weighted", "sizes": [64], "samples": 2})
     (project / "sensitivity.yaml").write_text(yaml.safe_dump(study))
     result = snakemake(project, "-n", "-p", "--configfile", "sensitivity.yaml")
     out = result.stdout
@@ -283,17 +286,21 @@ def test_a_reduced_sensitivity_condition_runs_its_own_sizes_and_seeds(project):
     claims = out[out.index("rule claims:"):]
     claims = claims[:claims.index("output:")]
     assert "results/ensembles/rolled/N64.nc" in claims and "results/ensembles/frictional_A/N64.nc" in claims
+    assert "results/ensembles/other/N64.nc" not in claims
+    reference = out[:out.index("--out results/packings/frictional_A/N64/seed1.nc")].split("--engine-json")[-1]
+    assert '"rolling": "paper"' in reference  # the role's packings keep config/engine.yaml's law
     assert "results/packings/frictional_A/N32/seed3.nc" in out  # the others keep the study's sizes and samples
 
 
 @pytest.mark.parametrize("condition,message", [
     ({"name": "x", "mu": 1.0, "model": "A", "protocol": "standard", "sizes": [128]},
-     "config conditions: x.sizes holds N = 128, not one of the study's sizes [64]"),
+     "config conditions: x.sizes holds N = 128, not one of the study's sizes [32, 64]"),
     ({"name": "frictional_A", "mu": 1.0, "model": "A", "protocol": "standard", "sizes": [64]},
      "config conditions: frictional_A.sizes: frictional_A plays a role of the paper's figures"),
 ])
 def test_a_condition_of_other_sizes_is_refused_before_any_job(project, condition, message):
     study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["sizes"] = [32, 64]
     study["conditions"] = [c for c in study["conditions"] if c["name"] != condition["name"]] + [condition]
     (project / "bad_condition.yaml").write_text(yaml.safe_dump(study))
     result = snakemake(project, "-n", "--configfile", "bad_condition.yaml", check=False)

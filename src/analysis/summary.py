@@ -26,12 +26,13 @@ from .verdicts import (
     Verdict,
     anomalous_pressure,
     convention_insensitive,
+    difference,
     dilute_density_excess,
     identity_violations,
     paper_verdicts,
 )
 
-PACKING_COLUMNS = ["path", "mu", "model", "protocol", "n_particles", "seed", "pressure", "packing_fraction",
+PACKING_COLUMNS = ["path", "mu", "model", "protocol", "rolling", "n_particles", "seed", "pressure", "packing_fraction",
                    "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
                    "n_contacts", "z", "z_no_rattlers", "rattler_fraction", "sliding_fraction", "compression_cycles",
                    "md_steps", "wall_seconds", "checks", "spectrum"]  # checks: analysis.packing_checks ("ok" or the problems)
@@ -55,6 +56,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
         problems = packing_problems(ds)
         rows.append(packing_statistics(ds) | {"checks": "; ".join(problems) if problems else "ok",
                      "path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
+                     "rolling": attrs["engine_rolling"],
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
@@ -98,19 +100,22 @@ def paired_nu_block_difference(first: xr.Dataset, second: xr.Dataset, confidence
     return value, low, high, len(common)
 
 
-def rolling_sensitivity_lines(sensitivity: dict[str, tuple[Path, Path]], reference: str, confidence: float,
+def rolling_sensitivity_lines(sensitivity: dict[str, tuple[Path, Path, str]], confidence: float,
                               resamples: int) -> list[str]:
-    """Markdown: for each condition that differs from the frictional role (``reference``,
-    its name) only in its rolling convention (``sensitivity``: condition -> (its ensemble,
-    the reference's at the same N)), whether the convention changes nu_block
-    (analysis.verdicts.convention_insensitive)."""
+    """Markdown: for each condition that differs from a role's condition only in its
+    rolling convention (``sensitivity``: condition -> (its ensemble, that condition's
+    ensemble at the same N, that condition's name)), whether the convention changes
+    nu_block (analysis.verdicts.convention_insensitive), with the unpaired difference of
+    the two whole ensembles beside it."""
     lines = ["", "## Sensitivity: the rolling convention", "",
              "The paper writes the tangential velocity and torques with the lever |r_ij|/2 on both grains "
              "(Eq. rotation) but says it ran LAMMPS/LIGGGHTS, whose granular pair styles use R_i ω_i + R_j ω_j and "
              "the levers R_i, R_j (`rolling: radius_weighted`). Each row compares one such condition with the "
-             "frictional one, seed by seed (same seeds, same start states).", "",
+             "condition it differs from in that alone, paired by seed (a seed fixes the initial placement of the "
+             "disks; the compression from φ = 0.30 may decorrelate the pairs, so the pairing removes what it "
+             "can, and the unpaired difference of the whole ensembles is given too).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
-    for condition, (changed_path, reference_path) in sensitivity.items():
+    for condition, (changed_path, reference_path, reference) in sensitivity.items():
         changed, standard = read_ensemble(changed_path), read_ensemble(reference_path)
         contrast = paired_nu_block_difference(changed, standard, confidence, resamples)
         n = int(changed.attrs["n_particles"])
@@ -118,10 +123,12 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[Path, Path]], referen
         if contrast is None:
             lines.append(f"| {claim} | no seed the two ensembles share | — | — | — |")
             continue
-        anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name})"
+        anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name}, "
+                            f"{int(ds.attrs['n_samples'])} samples)"
                             for name, ds in ((reference, standard), (condition, changed)))
         v = convention_insensitive(contrast, claim, anomaly)
-        lines.append(f"| {v.claim} | {v.statistic} | {v.test} | **{v.verdict}** | {v.reason} |")
+        unpaired = difference(dict(changed.attrs), dict(standard.attrs), "nu_block", "ν_block", claim, 1.0).statistic
+        lines.append(f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |")
     return lines
 
 
@@ -191,14 +198,14 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
                     structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
                     packings_csv: Path | None = None,
-                    sensitivity: dict[str, tuple[Path, Path]] | None = None) -> None:
+                    sensitivity: dict[str, tuple[Path, Path, str]] | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
     ``ensembles``: condition name -> ensemble file; ``roles``: frictional, frictional_B,
     frictionless, switch -> condition name; ``sensitivity``: the conditions that differ
-    from the frictional role only in the rolling convention -> (their ensemble at their
-    largest N, the frictional role's at that N)."""
+    from a role's condition only in the rolling convention -> (their ensemble at their
+    largest N, that condition's at that N, its name)."""
     data = {condition: read_ensemble(path) for condition, path in ensembles.items()}
     by_role = {role: data[condition] for role, condition in roles.items()}
     frictional = by_role["frictional"]
@@ -240,16 +247,22 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                   "against switch. A verdict here does not decide Sec. IV.D.", "",
                   "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|",
                   f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
+    sensitivity = sensitivity or {}
     if sensitivity:
-        lines += rolling_sensitivity_lines(sensitivity, roles["frictional"], confidence, resamples)
+        lines += rolling_sensitivity_lines(sensitivity, confidence, resamples)
     if packings_csv is not None:
-        lines += packing_statistics_lines(packings_csv, roles, max(sizes), confidence)
+        rolled = {f"rolling sensitivity of {reference}": condition
+                  for condition, (_, _, reference) in sensitivity.items()}
+        lines += packing_statistics_lines(packings_csv, roles | rolled, max(sizes), confidence)
     lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",
               "Largest relative difference over shells of the shell-averaged radial entries.", "",
               "| condition | N | C̊₁₁ vs C̊₂₂ | C̊₁₁ vs C̊₁₂ | C̊₃₃ vs C̊₄₄ |", "|---|---|---|---|---|"]
-    for role, ds in by_role.items():
+    checked = [(f"{roles[role]} ({role})", ds) for role, ds in by_role.items()]
+    checked += [(f"{condition} (rolling sensitivity)", read_ensemble(path)) for condition, (path, _, _) in
+                sensitivity.items()]
+    for label, ds in checked:
         checks = identity_violations(ds["C_radial_shell"].values)
-        lines.append(f"| {roles[role]} ({role}) | {ds.attrs.get('n_particles')} | {checks['C11 vs C22']:.2g} | "
+        lines.append(f"| {label} | {ds.attrs.get('n_particles')} | {checks['C11 vs C22']:.2g} | "
                      f"{checks['C11 vs C12']:.2g} | {checks['C33 vs C44']:.2g} |")
     write_text(lines, out)
 

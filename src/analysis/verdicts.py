@@ -109,22 +109,27 @@ def paired_difference(contrast: tuple[float, float, float, int], symbol: str, cl
 
 def convention_insensitive(contrast: tuple[float, float, float, int], claim: str, anomaly: str) -> Verdict:
     """A convention of the contact law (the rolling law, Eq. rotation against LAMMPS's)
-    leaves nu_block as it is: the seed-paired difference (value, low, high, pairs) holds 0
-    and excludes any change of SMALLEST_ANOMALY or more (supported), excludes 0
-    (contradicted), or neither (undecided); ``anomaly``: the two ensembles' own anomaly
-    verdicts, for the statistic."""
+    leaves nu_block as it is, an equivalence test on the seed-paired difference (value,
+    low, high, pairs): supported where the interval lies within +-SMALLEST_ANOMALY (it
+    excludes any change worth the name, even if it also excludes 0), contradicted where it
+    lies beyond (it excludes every smaller change), else undecided; ``anomaly``: the two
+    ensembles' own anomaly verdicts, for the statistic."""
     delta, low, high, pairs = contrast
+    margin = SMALLEST_ANOMALY
     statistic = _text("Δν_block", delta, low, high) + f" (seed-paired, {pairs} pairs); anomaly verdicts: {anomaly}"
-    test = (f"paired interval holds 0 within ±{SMALLEST_ANOMALY:g}: supported; excludes 0: contradicted")
+    test = f"paired interval within ±{margin:g}: supported; beyond ±{margin:g}: contradicted"
+    if not (np.isfinite(low) and np.isfinite(high)):
+        return Verdict(claim, statistic, test, UNDECIDED, "no finite bootstrap interval")
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    if low > 0 or high < 0:
-        return Verdict(claim, statistic, test, CONTRADICTED, "the difference excludes 0: the convention changes ν")
-    if -SMALLEST_ANOMALY < low and high < SMALLEST_ANOMALY:
+    if -margin < low and high < margin:
+        small = " (a small change is significant)" if low > 0 or high < 0 else ""
         return Verdict(claim, statistic, test, SUPPORTED,
-                       f"the interval excludes any change of {SMALLEST_ANOMALY:g} or more (half the paper's ν)")
-    return Verdict(claim, statistic, test, UNDECIDED,
-                   f"the interval holds 0 and also changes of {SMALLEST_ANOMALY:g} or more")
+                       f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}")
+    if low >= margin or high <= -margin:
+        return Verdict(claim, statistic, test, CONTRADICTED,
+                       f"the interval excludes every change smaller than {margin:g}: the convention changes ν")
+    return Verdict(claim, statistic, test, UNDECIDED, f"the interval holds changes both below and above {margin:g}")
 
 
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float) -> Verdict:
