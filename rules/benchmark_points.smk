@@ -44,9 +44,10 @@ def sweep_points():
     control = BENCH["timestep_control"]
     for n in control["sizes"]:
         fixed = {"adaptive_timestep": False, "timestep": control["fixed_timestep"]}
+        count = control["seeds"][n] if isinstance(control["seeds"], dict) else control["seeds"]  # per size, or one for all
         sweeps[f"timestep_control_N{n}"] = {
-            "fixed": (control["engine"] | fixed, control["seeds"], n),
-            "adaptive": (control["engine"] | {"adaptive_timestep": True}, control["seeds"], n),
+            "fixed": (control["engine"] | fixed, count, n),
+            "adaptive": (control["engine"] | {"adaptive_timestep": True}, count, n),
         }
     return sweeps
 
