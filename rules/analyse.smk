@@ -24,7 +24,7 @@ rule spectrum:
 rule ensemble:
     """Correlation matrices, V_P(R), exponents and transforms of one condition and size."""
     input:
-        lambda w: [spectrum_path(w.condition, w.n, seed) for seed in condition_seeds(w.condition)],
+        lambda w: condition_spectra(w.condition, w.n),
     output:
         ensemble_path("{condition}", "{n}"),
     params:

@@ -151,7 +151,7 @@ rule bench_large_n:
 rule bench_samples:
     """Interval widths of nu and eta against the number of samples (the study's own spectra)."""
     input:
-        spectra=lambda w: [spectrum_path(role("frictional"), int(w.size), s) for s in condition_seeds(role("frictional"))],
+        spectra=lambda w: condition_spectra(role("frictional"), int(w.size)),
         code="benchmarks/samples_width.py",
     output:
         f"{BENCH_DIR}/samples_N{{size}}.csv",

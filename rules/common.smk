@@ -47,6 +47,10 @@ def condition_packings(condition, n):
     return [packing_path(condition, n, seed) for seed in condition_seeds(condition)]
 
 
+def condition_spectra(condition, n):
+    return [spectrum_path(condition, n, seed) for seed in condition_seeds(condition)]
+
+
 def missing_roles(names):
     """The roles among ``names`` that no condition of the study plays (config `figures:`)."""
     return sorted({name for name in names if ROLES[name] not in CONDITIONS})
@@ -169,17 +173,19 @@ def rolling_sensitivity():
     parameters differ from a role's condition's in the rolling convention alone (a
     sensitivity test, claims.md), at the largest N of the condition; a condition whose
     parameters equal a role condition's is the same packings under another name (said)."""
-    roles = [name for name in dict.fromkeys(ROLES.values()) if name in ENGINE]
+    def without_rolling(engine):
+        return {key: value for key, value in engine.items() if key != "rolling"}
+
+    roles = {name: without_rolling(ENGINE[name]) for name in ROLES.values() if name in ENGINE}
     found = {}
     for name, engine in ENGINE.items():
         if name in roles:
             continue
-        rest = {key: value for key, value in engine.items() if key != "rolling"}
-        for reference in roles:
+        for reference, rest in roles.items():
             if engine == ENGINE[reference]:
                 print(f"note: condition {name} has the engine parameters of {reference}: the same packings "
                       "under another name", file=sys.stderr)
-            elif rest == {key: value for key, value in ENGINE[reference].items() if key != "rolling"}:
+            elif without_rolling(engine) == rest:
                 found[name] = (reference, max(condition_sizes(name)))
     return found
 

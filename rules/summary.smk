@@ -4,11 +4,11 @@
 rule packings_table:
     """One row per packing: condition, N, seed, P, phi, phi_J, residuals, cost, spectrum path."""
     input:
-        [packing_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c)],
+        [path for c, n in condition_runs() for path in condition_packings(c, n)],
     output:
         summary_path("packings.csv"),
     params:
-        spectra=[spectrum_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c)],
+        spectra=[path for c, n in condition_runs() for path in condition_spectra(c, n)],
     log:
         f"{RESULTS}/logs/tables/packings_table.log",
     benchmark:

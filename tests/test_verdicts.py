@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -123,11 +122,12 @@ def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
     pairs), one sharing none."""
     from analysis.ensemble import ensemble_dataset
     from analysis.summary import rolling_sensitivity_lines
+    from formats.ensemble import read_ensemble
     from test_ensemble import RADII, spectra
 
     samples = spectra(8, seed=4)
 
-    def ensemble(order: list[int], name: str, steepen: bool = False, offset: int = 0) -> Path:
+    def ensemble(order: list[int], name: str, steepen: bool = False, offset: int = 0) -> xr.Dataset:
         chosen = []
         for index in order:
             ds = samples[index - 1].copy(deep=True)
@@ -142,7 +142,7 @@ def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
         path = tmp_path / f"{name}.nc"
         ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
                          resamples=200).to_netcdf(path)
-        return path
+        return read_ensemble(path)  # as claims_markdown reads it
 
     reference = ensemble(list(range(1, 9)), "reference")
     lines = rolling_sensitivity_lines({"same": (ensemble(list(range(8, 0, -1)), "same"), reference, "frictional_A"),

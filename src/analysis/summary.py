@@ -100,11 +100,11 @@ def paired_nu_block_difference(first: xr.Dataset, second: xr.Dataset, confidence
     return value, low, high, len(common)
 
 
-def rolling_sensitivity_lines(sensitivity: dict[str, tuple[Path, Path, str]], confidence: float,
+def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Dataset, str]], confidence: float,
                               resamples: int) -> list[str]:
     """Markdown: for each condition that differs from a role's condition only in its
     rolling convention (``sensitivity``: condition -> (its ensemble, that condition's
-    ensemble at the same N, that condition's name)), whether the convention changes
+    ensemble at the same N, that condition's name), as read), whether the convention changes
     nu_block (analysis.verdicts.convention_insensitive), with the unpaired difference of
     the two whole ensembles beside it."""
     lines = ["", "## Sensitivity: the rolling convention", "",
@@ -115,8 +115,7 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[Path, Path, str]], co
              "disks; the compression from φ = 0.30 may decorrelate the pairs, so the pairing removes what it "
              "can, and the unpaired difference of the whole ensembles is given too).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
-    for condition, (changed_path, reference_path, reference) in sensitivity.items():
-        changed, standard = read_ensemble(changed_path), read_ensemble(reference_path)
+    for condition, (changed, standard, reference) in sensitivity.items():
         contrast = paired_nu_block_difference(changed, standard, confidence, resamples)
         n = int(changed.attrs["n_particles"])
         claim = f"the rolling convention leaves ν as it is: {condition} against {reference}, N = {n}"
@@ -206,7 +205,16 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     frictionless, switch -> condition name; ``sensitivity``: the conditions that differ
     from a role's condition only in the rolling convention -> (their ensemble at their
     largest N, that condition's at that N, its name)."""
-    data = {condition: read_ensemble(path) for condition, path in ensembles.items()}
+    opened: dict[str, xr.Dataset] = {}
+
+    def ensemble(path: Path) -> xr.Dataset:  # each file read once (a role's may also be a sensitivity reference)
+        if str(path) not in opened:
+            opened[str(path)] = read_ensemble(path)
+        return opened[str(path)]
+
+    data = {condition: ensemble(path) for condition, path in ensembles.items()}
+    rolled = {condition: (ensemble(changed), ensemble(reference_path), reference)
+              for condition, (changed, reference_path, reference) in (sensitivity or {}).items()}
     by_role = {role: data[condition] for role, condition in roles.items()}
     frictional = by_role["frictional"]
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
@@ -247,19 +255,17 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                   "against switch. A verdict here does not decide Sec. IV.D.", "",
                   "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|",
                   f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
-    sensitivity = sensitivity or {}
-    if sensitivity:
-        lines += rolling_sensitivity_lines(sensitivity, confidence, resamples)
+    if rolled:
+        lines += rolling_sensitivity_lines(rolled, confidence, resamples)
     if packings_csv is not None:
-        rolled = {f"rolling sensitivity of {reference}": condition
-                  for condition, (_, _, reference) in sensitivity.items()}
-        lines += packing_statistics_lines(packings_csv, roles | rolled, max(sizes), confidence)
+        sensitivity_roles = {f"rolling sensitivity of {reference}": condition
+                             for condition, (_, _, reference) in rolled.items()}
+        lines += packing_statistics_lines(packings_csv, roles | sensitivity_roles, max(sizes), confidence)
     lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",
               "Largest relative difference over shells of the shell-averaged radial entries.", "",
               "| condition | N | C̊₁₁ vs C̊₂₂ | C̊₁₁ vs C̊₁₂ | C̊₃₃ vs C̊₄₄ |", "|---|---|---|---|---|"]
     checked = [(f"{roles[role]} ({role})", ds) for role, ds in by_role.items()]
-    checked += [(f"{condition} (rolling sensitivity)", read_ensemble(path)) for condition, (path, _, _) in
-                sensitivity.items()]
+    checked += [(f"{condition} (rolling sensitivity)", ds) for condition, (ds, _, _) in rolled.items()]
     for label, ds in checked:
         checks = identity_violations(ds["C_radial_shell"].values)
         lines.append(f"| {label} | {ds.attrs.get('n_particles')} | {checks['C11 vs C22']:.2g} | "
