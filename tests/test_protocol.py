@@ -274,3 +274,58 @@ def test_a_data_file_for_ovito_on_request(tmp_path):
                  "--write-data", str(data), "--quiet"]) == 0
     text = data.read_text()
     assert "32 atoms" in text and "Atoms # sphere" in text
+
+
+def test_a_new_damping_replaces_the_old_one():
+    """set_damping replaces the added drag (it does not add to it): two free disks (mass 1,
+    no contact) then slow as v0 exp(-gamma t) and spin down as w0 exp(-gamma' t / I),
+    I = R^2 / 2, at the new gamma and gamma' alone."""
+    from engine.lammps_system import read_state, set_damping
+    from engine.state import DiskState
+    from engine_helpers import lammps_with, law
+
+    start = DiskState(positions=np.array([[2.0, 2.0], [6.0, 6.0]]), radii=np.array([0.35, 0.49]), box=(8.0, 8.0),
+                      velocities=np.array([[1e-3, 0.0], [0.0, -2e-3]]), omegas=np.array([3e-3, -1e-3]))
+    lmp = lammps_with(start, law("A"), timestep=1e-4)
+    set_damping(lmp, 1.0, 0.05)
+    set_damping(lmp, 10.0, 0.3)
+    lmp.command("run 2000")  # t = 0.2; the drag per step is first order in gamma dt = 1e-3
+    end = read_state(lmp)
+    lmp.close()
+    t = 0.2
+    np.testing.assert_allclose(end.velocities, start.velocities * np.exp(-10.0 * t), rtol=2e-3)
+    inertia = 0.5 * start.radii**2
+    np.testing.assert_allclose(end.omegas, start.omegas * np.exp(-0.3 * t / inertia), rtol=2e-3)
+
+
+def test_the_final_relaxation_runs_at_final_damping(made):
+    """The packing records final_damping, and its input deck (taken at the end) sets it
+    after the compression's global damping."""
+    params, ds = made
+    assert params.final_damping != params.global_damping  # the test sees which one ran
+    assert ds.attrs["engine_final_damping"] == params.final_damping
+    drags = [float(line.split()[-1]) for line in ds.attrs["lammps_input"].splitlines()
+             if line.startswith("fix hm_drag all viscous")]
+    assert drags[0] == params.global_damping and drags[-1] == params.final_damping
+
+
+def test_a_stage_too_small_to_land_in_the_window_stops_with_the_cause():
+    """Rolling back a stage whose strain cap would fall below MIN_STAGE_STRAIN (a state
+    whose final relaxation keeps failing inside the window) stops with a message naming
+    final_damping, instead of halving the strain for ever."""
+    from engine.lammps_system import refresh
+    from engine.protocol import MIN_STAGE_STRAIN, JammingProtocol, ProtocolError
+    from engine.runtime import start_lammps
+
+    params = parameters_from_args(FAST, [])
+    lmp = start_lammps()
+    try:
+        protocol = JammingProtocol(params, 16, 1, lmp, verbose=False)
+        protocol._build()
+        refresh(lmp)
+        protocol._save_before_stage()
+        reading = protocol._read()
+        with pytest.raises(ProtocolError, match="final_damping"):
+            protocol._roll_back(reading, tried=MIN_STAGE_STRAIN)
+    finally:
+        lmp.close()

@@ -187,10 +187,16 @@ def define_monitors(lmp, damping: float, spin_damping: float) -> None:
         "c_hm_max[1] c_hm_max[2] c_hm_max[3] vol",
         "thermo_modify norm no lost error",
         "thermo 1000000000",  # thermo output at the end of each run only: the driver reads it then
-        f"fix hm_drag all viscous {float(damping)!r}",
-        f"fix hm_spin_drag all viscous/sphere {float(spin_damping)!r}",
     ):
         command(lmp, text)
+    set_damping(lmp, damping, spin_damping)
+
+
+def set_damping(lmp, damping: float, spin_damping: float) -> None:
+    """The added damping: drag -gamma v on velocities (``damping`` [mass/time]) and on
+    spins (``spin_damping``); redefining a fix under its ID replaces it in place."""
+    command(lmp, f"fix hm_drag all viscous {float(damping)!r}")
+    command(lmp, f"fix hm_spin_drag all viscous/sphere {float(spin_damping)!r}")
 
 
 def run(lmp, steps: int) -> None:

@@ -64,6 +64,7 @@ class EngineParameters:
     relaxed_force_tolerance: float
     final_force_tolerance: float
     max_final_relaxation_time: float
+    final_damping: float
     jamming_pressure: float
     max_cycles: int
     protocol: str

@@ -74,6 +74,11 @@ def log(message: str, rank: int) -> None:
         print(message, flush=True)
 
 
+# the smallest compression stage worth trying [log strain of a side]: ~1e-7 of the strain
+# from jamming to the target window; a cap below it means no stage can land in the window
+MIN_STAGE_STRAIN = 1.0e-10
+
+
 class JammingProtocol:
     """Runs the protocol for one packing; ``run()`` returns a :class:`PackingResult`."""
 
@@ -99,11 +104,15 @@ class JammingProtocol:
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
     # ----- set-up -------------------------------------------------------------------
-    def _spin_damping(self) -> float:
+    def _spin_damping(self, damping: float) -> float:
         # drag -gamma' w on spins with gamma' = gamma <R^2>/2 (moment of inertia over
         # mass), so that velocities and spins decay alike
         p = self.params
-        return p.global_damping * 0.25 * (p.radius_small**2 + p.radius_large**2)
+        return damping * 0.25 * (p.radius_small**2 + p.radius_large**2)
+
+    def _set_damping(self, damping: float) -> None:
+        """The added damping [mass/time] from now on (velocities and spins)."""
+        system.set_damping(self.lmp, damping, self._spin_damping(damping))
 
     def _build(self) -> None:
         p = self.params
@@ -114,7 +123,7 @@ class JammingProtocol:
         self.progress.strain_cap = p.stage_strain
         system.start_input_deck(self.lmp)
         system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
-        system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
+        system.define_monitors(self.lmp, p.global_damping, self._spin_damping(p.global_damping))
         self._remember_radii(state.radii)
 
     def _remember_radii(self, radii: np.ndarray) -> None:
@@ -128,7 +137,7 @@ class JammingProtocol:
         system.start_input_deck(self.lmp)
         system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),
                               self.progress.timestep)
-        system.define_monitors(self.lmp, p.global_damping, self._spin_damping())
+        system.define_monitors(self.lmp, p.global_damping, self._spin_damping(p.global_damping))
         self._remember_radii(system.read_state(self.lmp).radii)
         if self.verbose:
             log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})",
@@ -296,6 +305,11 @@ class JammingProtocol:
         # the cost and the attempts stay counted (max_cycles bounds them)
         self.progress.md_steps, self.progress.wall_seconds, self.progress.cycle = now.md_steps, now.wall_seconds, now.cycle
         self.progress.strain_cap = self._smaller_cap(tried, reading.pressure)
+        if self.progress.strain_cap < MIN_STAGE_STRAIN:
+            raise ProtocolError(
+                f"cycle {now.cycle}: every compression stage from P = {saved['last_pressure']:.6g} overshoots the "
+                f"target window (the strain cap fell to {self.progress.strain_cap:.3g}); the final relaxation "
+                f"did not settle this state: raise final_damping or max_final_relaxation_time")
         system.set_timestep(self.lmp, self.progress.timestep)  # the one that was safe there
         system.set_contact_law(self.lmp, self.params.law(self.progress.mu_now), self.params.checks())
         system.restore_snapshot(self.lmp, snapshot)
@@ -425,6 +439,17 @@ class JammingProtocol:
         exact residuals; relax further (within max_final_relaxation_time) if needed.
         None if the state does not settle within that budget or leaves the target
         pressure window."""
+        p = self.params
+        # the final relaxation only seeks the equilibrium next to this state: stronger
+        # damping there ends the self-sustained oscillations that global_damping leaves
+        # in some frictional states (config/engine.yaml, final_damping)
+        self._set_damping(p.final_damping)
+        try:
+            return self._relax_to_equilibrium()
+        finally:
+            self._set_damping(p.global_damping)
+
+    def _relax_to_equilibrium(self) -> PackingResult | None:
         p = self.params
         tolerance = p.final_force_tolerance
         # the monitor's residual estimates the mean contact force from the virial; aim
