@@ -17,8 +17,10 @@ For each point (the first is the reference):
   error.  Where a point and the reference have packings of the same seeds (the same
   start), phi, P and z are compared seed by seed (``pairing`` = "paired": mean and
   standard error of the differences, which removes the sample-to-sample scatter they
-  share); otherwise, and always for C_ring_11, as independent ensembles
-  (sqrt(se^2 + se_ref^2), conservative).
+  share), and so is each packing's own low-k power A |sigma_1(k)|^2 over the lowest
+  shells (``rel_d_C11_paired``: mean and standard error of the seeds' relative
+  differences); otherwise, and always for the ensembles' C_ring_11, as independent
+  ensembles (sqrt(se^2 + se_ref^2), conservative).
 
 Failed runs (a refused timestep, a blown-up run) are listed with the engine's message.
 Run by rules/benchmarks.smk (``snakemake`` object); the functions work on plain paths.
@@ -30,9 +32,10 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis.correlations import shell_index
 from analysis.ensemble import ensemble_dataset
 from analysis.windows import FitWindows
-from formats.spectrum import read_spectrum_file
+from formats.spectrum import complex_values, read_spectrum_file
 from formats.tables import save_figure, write_csv
 
 COLUMNS = [
@@ -43,7 +46,7 @@ COLUMNS = [
     "C11_low_k", "C11_low_k_se", "C13_low_k_rel", "C13_low_k_rel_se",
     "off_diagonal_spread", "nu", "nu_low", "nu_high", "eta", "eta_low", "eta_high",
     "d_phi", "d_phi_se", "d_phi_J", "d_phi_J_se", "d_z", "d_z_se", "d_pressure", "d_pressure_se", "rel_d_C11", "rel_d_C11_se",
-    "pairing", "wall_ratio", "failures",
+    "rel_d_C11_paired", "rel_d_C11_paired_se", "pairing", "wall_ratio", "failures",
 ]
 STATE = (("packing_fraction", "phi"), ("jamming_packing_fraction", "phi_J"), ("pressure", "pressure"),
          ("coordination", "z"))
@@ -90,6 +93,18 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows
             "eta": a["eta"], "eta_low": a["eta_low"], "eta_high": a["eta_high"]}
 
 
+def sample_low_k_power(record: dict, low_k_shells: int) -> float:
+    """One packing's A |sigma_1(k)|^2 [force^2/length^2 x area] averaged over the wavevectors
+    of shells 1..low_k_shells (no ensemble mean removed: a per-seed number, for paired
+    comparisons; sigma_1 is the same in the Cartesian and radial frames)."""
+    ds = read_spectrum_file(record["folder"] / record["spectrum"])
+    length, n_max = float(ds.attrs["box_length"]), int(ds.attrs["n_max"])
+    k = 2 * np.pi * np.arange(-n_max, n_max + 1) / length
+    shells = shell_index(k, length)
+    low = (shells >= 1) & (shells <= low_k_shells)
+    return float(length**2 * np.mean(np.abs(complex_values(ds)[0][low]) ** 2))
+
+
 def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     ok = [r for r in records if r["status"] == "ok"]
     row: dict = {"point": name, "x": x, "runs": len(records), "ok": len(ok)}
@@ -102,6 +117,8 @@ def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
         return row
     row["md_steps"] = float(np.mean([r["md_steps"] for r in ok]))
     row["by_seed"] = {r["seed"]: r for r in ok}
+    for r in ok:
+        r["low_k_power"] = sample_low_k_power(r, settings["low_k_shells"])
     for key, column in STATE:
         row[column], row[f"{column}_se"] = mean_se([r[key] for r in ok])
     row["sliding"], row["sliding_se"] = mean_se([r["sliding_fraction"] for r in ok])
@@ -128,6 +145,9 @@ def add_errors(rows: list[dict]) -> None:
             else:
                 row[f"d_{column}"] = row[column] - ref[column]
                 row[f"d_{column}_se"] = float(np.hypot(row[f"{column}_se"], ref[f"{column}_se"]))
+        if paired:
+            row["rel_d_C11_paired"], row["rel_d_C11_paired_se"] = mean_se(
+                [row["by_seed"][s]["low_k_power"] / ref["by_seed"][s]["low_k_power"] - 1 for s in ref["by_seed"]])
         if "C11_low_k" in row and "C11_low_k" in ref:
             row["rel_d_C11"] = row["C11_low_k"] / ref["C11_low_k"] - 1
             row["rel_d_C11_se"] = float(np.hypot(row["C11_low_k_se"] / ref["C11_low_k"],

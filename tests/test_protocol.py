@@ -279,23 +279,31 @@ def test_a_data_file_for_ovito_on_request(tmp_path):
 def test_a_new_damping_replaces_the_old_one():
     """set_damping replaces the added drag (it does not add to it): two free disks (mass 1,
     no contact) then slow as v0 exp(-gamma t) and spin down as w0 exp(-gamma' t / I),
-    I = R^2 / 2, at the new gamma and gamma' alone."""
-    from engine.lammps_system import read_state, set_damping
+    I = R^2 / 2, at the new gamma and gamma' alone; the monitor's static force and torque
+    (the drag left out) vanish."""
+    from engine.lammps_system import define_monitors, read_monitor, read_state, set_damping
     from engine.state import DiskState
     from engine_helpers import lammps_with, law
 
     start = DiskState(positions=np.array([[2.0, 2.0], [6.0, 6.0]]), radii=np.array([0.35, 0.49]), box=(8.0, 8.0),
                       velocities=np.array([[1e-3, 0.0], [0.0, -2e-3]]), omegas=np.array([3e-3, -1e-3]))
     lmp = lammps_with(start, law("A"), timestep=1e-4)
-    set_damping(lmp, 1.0, 0.05)
+    define_monitors(lmp, 1.0, 0.05)
     set_damping(lmp, 10.0, 0.3)
     lmp.command("run 2000")  # t = 0.2; the drag per step is first order in gamma dt = 1e-3
-    end = read_state(lmp)
+    end, monitor = read_state(lmp), read_monitor(lmp)
     lmp.close()
     t = 0.2
     np.testing.assert_allclose(end.velocities, start.velocities * np.exp(-10.0 * t), rtol=2e-3)
     inertia = 0.5 * start.radii**2
     np.testing.assert_allclose(end.omegas, start.omegas * np.exp(-0.3 * t / inertia), rtol=2e-3)
+    # no contact: the net force is the drag alone, and the static force (drag left out) is
+    # zero but for the half step between the drag's velocity and the one read (gamma dt / 2)
+    speed = np.hypot(*end.velocities.T).max()
+    assert monitor.max_force == pytest.approx(10.0 * speed, rel=2e-3)
+    assert monitor.max_static_force < 1e-3 * monitor.max_force
+    assert monitor.max_torque == pytest.approx(0.3 * np.abs(end.omegas).max(), rel=2e-3)
+    assert monitor.max_static_torque < 1e-3 * monitor.max_torque
 
 
 def test_the_final_relaxation_runs_at_final_damping(made):

@@ -87,9 +87,9 @@ def test_a_packing_with_the_adaptive_timestep_passes_the_plugins_check_at_every_
 
 def test_read_monitor_reads_the_collision_time():
     lmp = lammps_with(two_disks(2e-3), law("A", mu=1.0))
-    lmp.command("compute hm_max all reduce max vx vy vz")
+    lmp.command("compute hm_max all reduce max vx vy vz vx vy")
     lmp.command("thermo_style custom step c_virial_pressure c_contacts[1] c_contacts[2] c_hm_max[1] "
-                "c_hm_max[2] c_hm_max[3] vol")
+                "c_hm_max[2] c_hm_max[3] c_hm_max[4] c_hm_max[5] vol")
     lmp.command("thermo_modify norm no")
     lmp.command("run 1")
     monitor = read_monitor(lmp)

@@ -5,6 +5,7 @@ bad configs refused before any job runs."""
 from __future__ import annotations
 
 import csv
+import math
 import os
 import re
 import shutil
@@ -378,6 +379,8 @@ def test_tiny_benchmark_target_end_to_end(project):
     fixed, adaptive = tables["timestep_control_N32"]
     assert int(adaptive["ok"]) == int(adaptive["runs"]) == 2 and fixed["pairing"] == "paired"
     assert "phi_J" in adaptive and float(adaptive["phi_J"]) > 0
+    # each seed's low-k power against its own seed of the reference: the reference is 0 exactly
+    assert float(fixed["rel_d_C11_paired"]) == 0.0 and math.isfinite(float(adaptive["rel_d_C11_paired"]))
     for sweep in ("timestep", "schedule", "tolerance"):
         assert (bench / f"{sweep}.pdf").stat().st_size > 0
         reference = tables[sweep][0]

@@ -64,6 +64,18 @@ def anomalous_pressure(attrs: dict, label: str) -> Verdict:
                    UNDECIDED, "the interval holds both 0 and anomalous values")
 
 
+def _equivalence(low: float, high: float, centre: float, margin: float) -> str:
+    """The equivalence test of an interval [low, high] against centre +- margin:
+    SUPPORTED inside (centre - margin, centre + margin), CONTRADICTED wholly outside it
+    (at or beyond either end), else UNDECIDED.  An infinite end never lies inside, and may
+    lie outside."""
+    if centre - margin < low and high < centre + margin:
+        return SUPPORTED
+    if low >= centre + margin or high <= centre - margin:
+        return CONTRADICTED
+    return UNDECIDED
+
+
 def exponent_near(attrs: dict, name: str, symbol: str, expected: float, claim: str) -> Verdict:
     """The exponent ``name`` is ``expected``: an equivalence test with the margin
     SMALLEST_ANOMALY.  Supported where the interval lies within expected +- margin (it
@@ -77,15 +89,12 @@ def exponent_near(attrs: dict, name: str, symbol: str, expected: float, claim: s
         return Verdict(claim, statistic, test, UNDECIDED, few)
     if np.isnan(low) or np.isnan(high):
         return Verdict(claim, statistic, test, UNDECIDED, "no bootstrap interval")
-    # an open end (a grid fit at its bound, +-inf) fails the first test and may pass the second
-    if lo < low and high < hi:
-        return Verdict(claim, statistic, test, SUPPORTED,
-                       f"the interval excludes any departure from {expected:g} of {SMALLEST_ANOMALY:g} or more")
-    if low >= hi or high <= lo:
-        return Verdict(claim, statistic, test, CONTRADICTED,
-                       f"the interval excludes every value within {SMALLEST_ANOMALY:g} of {expected:g}")
-    return Verdict(claim, statistic, test, UNDECIDED,
-                   f"the interval holds values both within and beyond {SMALLEST_ANOMALY:g} of {expected:g}")
+    # an open end (a grid fit at its bound, +-inf) is never inside and may be outside
+    outcome = _equivalence(low, high, expected, SMALLEST_ANOMALY)
+    reason = {SUPPORTED: f"the interval excludes any departure from {expected:g} of {SMALLEST_ANOMALY:g} or more",
+              CONTRADICTED: f"the interval excludes every value within {SMALLEST_ANOMALY:g} of {expected:g}",
+              UNDECIDED: f"the interval holds values both within and beyond {SMALLEST_ANOMALY:g} of {expected:g}"}
+    return Verdict(claim, statistic, test, outcome, reason[outcome])
 
 
 def positive_exponent(attrs: dict, name: str, symbol: str, claim: str) -> Verdict:
@@ -157,14 +166,12 @@ def convention_insensitive(contrast: tuple[float, float, float, int], claim: str
         return Verdict(claim, statistic, test, UNDECIDED, "no finite bootstrap interval")
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    if -margin < low and high < margin:
-        small = " (a small change is significant)" if low > 0 or high < 0 else ""
-        return Verdict(claim, statistic, test, SUPPORTED,
-                       f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}")
-    if low >= margin or high <= -margin:
-        return Verdict(claim, statistic, test, CONTRADICTED,
-                       f"the interval excludes every change smaller than {margin:g}: the convention changes ν")
-    return Verdict(claim, statistic, test, UNDECIDED, f"the interval holds changes both below and above {margin:g}")
+    outcome = _equivalence(low, high, 0.0, margin)
+    small = " (a small change is significant)" if low > 0 or high < 0 else ""
+    reason = {SUPPORTED: f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}",
+              CONTRADICTED: f"the interval excludes every change smaller than {margin:g}: the convention changes ν",
+              UNDECIDED: f"the interval holds changes both below and above {margin:g}"}
+    return Verdict(claim, statistic, test, outcome, reason[outcome])
 
 
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float, samples: int) -> Verdict:

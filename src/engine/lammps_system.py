@@ -43,6 +43,8 @@ class Monitor:
     max_force: float  # max_i |F_i| [force]
     max_torque: float  # max_i |tau_i| [force length]
     max_speed: float  # max_i max(|v_i|, |w_i| R_i) [length/time]
+    max_static_force: float  # max_i |F_i + gamma v_i|: the net force without the added drag [force]
+    max_static_torque: float  # max_i |tau_i + gamma' w_i| [force length]
     area: float  # cell area [length^2]
     collision_time: float  # Hertz collision time at the last stability check of the run (0: no contact)
 
@@ -182,21 +184,28 @@ def define_monitors(lmp, damping: float, spin_damping: float) -> None:
         "variable hm_vt atom sqrt(vx*vx+vy*vy)",
         "variable hm_vr atom abs(c_hm_spin[2])*radius",
         "variable hm_v atom 0.5*(v_hm_vt+v_hm_vr+abs(v_hm_vt-v_hm_vr))",  # max of the two
-        "compute hm_max all reduce max v_hm_f v_hm_t v_hm_v",
+    ):
+        command(lmp, text)
+    set_damping(lmp, damping, spin_damping)  # the drag, and the static force and torque variables
+    for text in (
+        "compute hm_max all reduce max v_hm_f v_hm_t v_hm_v v_hm_fs v_hm_ts",
         "thermo_style custom step c_virial_pressure c_contacts[1] c_contacts[2] "
-        "c_hm_max[1] c_hm_max[2] c_hm_max[3] vol",
+        "c_hm_max[1] c_hm_max[2] c_hm_max[3] c_hm_max[4] c_hm_max[5] vol",
         "thermo_modify norm no lost error",
         "thermo 1000000000",  # thermo output at the end of each run only: the driver reads it then
     ):
         command(lmp, text)
-    set_damping(lmp, damping, spin_damping)
 
 
 def set_damping(lmp, damping: float, spin_damping: float) -> None:
     """The added damping: drag -gamma v on velocities (``damping`` [mass/time]) and on
-    spins (``spin_damping``); redefining a fix under its ID replaces it in place."""
+    spins (``spin_damping``); redefining a fix under its ID replaces it in place.  Also
+    the monitor's static force and torque, the net ones with this drag added back (in
+    overdamped creep the net force is ~0 while the contacts are far from balance)."""
     command(lmp, f"fix hm_drag all viscous {float(damping)!r}")
     command(lmp, f"fix hm_spin_drag all viscous/sphere {float(spin_damping)!r}")
+    command(lmp, f"variable hm_fs atom sqrt((fx+{float(damping)!r}*vx)^2+(fy+{float(damping)!r}*vy)^2)")
+    command(lmp, f"variable hm_ts atom abs(c_hm_spin[1]+{float(spin_damping)!r}*c_hm_spin[2])")
 
 
 def run(lmp, steps: int) -> None:
@@ -218,7 +227,8 @@ def read_monitor(lmp) -> Monitor:
     return Monitor(step=int(thermo["Step"]), pressure=float(thermo["c_virial_pressure"]),
                    contacts=float(thermo["c_contacts[1]"]), sliding=float(thermo["c_contacts[2]"]),
                    max_force=float(thermo["c_hm_max[1]"]), max_torque=float(thermo["c_hm_max[2]"]),
-                   max_speed=float(thermo["c_hm_max[3]"]), area=float(thermo["Volume"]),
+                   max_speed=float(thermo["c_hm_max[3]"]), max_static_force=float(thermo["c_hm_max[4]"]),
+                   max_static_torque=float(thermo["c_hm_max[5]"]), area=float(thermo["Volume"]),
                    collision_time=float(lmp.extract_variable(COLLISION_TIME_VARIABLE)))
 
 

@@ -100,6 +100,7 @@ class JammingProtocol:
         self.before_stage: tuple[Snapshot, dict] | None = None  # for a rollback
         self._clock = time.perf_counter()
         self._final_failure = ""  # why the last final relaxation gave no packing (for the log)
+        self._static_residual = False  # the residual without the added drag (final relaxation)
         self._disk_area = 0.0
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
@@ -151,7 +152,10 @@ class JammingProtocol:
             # mean normal force from the virial, P = (1/2A) sum F.r, with |r| ~ mean diameter
             mean_diameter = self.params.radius_small + self.params.radius_large
             mean_force = 2.0 * monitor.pressure * monitor.area / (monitor.contacts * mean_diameter)
-            residual = max(monitor.max_force / mean_force, 2.0 * monitor.max_torque / (mean_force * mean_diameter))
+            # the final relaxation seeks static balance: its residual leaves the drag out
+            force, torque = ((monitor.max_static_force, monitor.max_static_torque) if self._static_residual
+                             else (monitor.max_force, monitor.max_torque))
+            residual = max(force / mean_force, 2.0 * torque / (mean_force * mean_diameter))
         elif monitor.contacts > 0:
             residual = math.inf
         return Reading(monitor, self._disk_area / monitor.area, residual)
@@ -444,9 +448,11 @@ class JammingProtocol:
         # damping there ends the self-sustained oscillations that global_damping leaves
         # in some frictional states (config/engine.yaml, final_damping)
         self._set_damping(p.final_damping)
+        self._static_residual = True
         try:
             return self._relax_to_equilibrium()
         finally:
+            self._static_residual = False
             self._set_damping(p.global_damping)
 
     def _relax_to_equilibrium(self) -> PackingResult | None:
