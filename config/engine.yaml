@@ -94,7 +94,10 @@ final_force_tolerance: 1.0e-8    # the same for the final state; also bounds max
                                  # |tau_ij|.  Benchmark (N = 128): the balance identities then hold
                                  # to ~2e-9, nothing reported changes between 1e-3 and 1e-8, and
                                  # 1e-9 costs 4x (README, Benchmarks)
-max_final_relaxation_time: 500.0 # [time] cap on the final relaxation before compressing on
+max_final_relaxation_time: 500.0 # [time] cap on the final relaxation before compressing on; it runs
+                                 # in rounds of at most max_relaxation_time, each ended by the exact
+                                 # check of the balance, and is judged on the static residual (the
+                                 # net force and torque with the added drag left out)
 final_damping: 10.0         # [mass/time] global damping of the final relaxation only (fixed cell,
                             # pressure inside the target window): it finds the nearby mechanical
                             # equilibrium and changes no step of the compression.  Measured: at
@@ -102,7 +105,9 @@ final_damping: 10.0         # [mass/time] global damping of the final relaxation
                             # oscillation (residual ~0.3, grain speeds ~1e-2) for 1000+ time units
                             # (N = 1024 and 16000, at dt = 1.7e-4 and 8e-5 alike); from the same
                             # state 2 decays slowly, 3 reaches 5e-5 in 10 time units, 10 and 30
-                            # reach 1e-8 in 2-4 (benchmarks/final_relaxation.py: paired states)
+                            # reach 1e-8 in 2-4; paired test: the rate benchmark's points paper
+                            # (final_damping 1) and paper_final10 (same seeds, same states before
+                            # the first final relaxation)
 jamming_pressure: 1.0e-3    # [force/length] a relaxed state above this pressure is jammed
 max_cycles: 2000            # compression cycles (rolled-back ones included) before giving up: the
                             # paper's schedule needs ~100 from phi = 0.3

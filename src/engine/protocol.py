@@ -463,8 +463,13 @@ class JammingProtocol:
         monitor_target = 0.3 * tolerance
         spent = 0.0
         while True:
-            reading, steps, elapsed = self._relax(monitor_target, p.max_final_relaxation_time - spent, fixed=False)
+            # rounds of at most max_relaxation_time, each ended by the exact check (which
+            # also stops every grain): a monitor that cannot reach its target (a residual
+            # floor) then costs one round, not the whole budget
+            budget = min(p.max_relaxation_time, p.max_final_relaxation_time - spent)
+            reading, steps, elapsed = self._relax(monitor_target, budget, fixed=False)
             spent += elapsed
+            monitor_settled = elapsed < budget * (1 - 1e-12)
             self._record("final", reading, steps)
             if not self._within_target(reading):
                 self._final_failure = (f"left the target window (P = {reading.pressure:.4g}, window "
@@ -481,4 +486,5 @@ class JammingProtocol:
                                        f"force {static.max_force_residual:.3g}, torque {static.max_torque_residual:.3g}; "
                                        f"P = {reading.pressure:.4g})")
                 return None
-            monitor_target *= 0.3
+            if monitor_settled:  # the monitor met its target but the exact residual did not
+                monitor_target *= 0.3
