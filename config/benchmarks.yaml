@@ -38,26 +38,20 @@ schedule:
 # reference study.  Long: ~6 h on 2 cores (measured, one core per packing: ~1100 s at the
 # paper's rate, 250-450 s at 3-100x, 70-110 s for mu = 0 at 10-100x); it resumes per packing
 # (./study.sh results/benchmarks/rate.csv).
-# The sweep began before final_damping existed: its final relaxations ran at the global
-# damping, which every point keeps (final_damping = global_damping) so that the sweep stays
-# one protocol.  paper_final10 is the paper's point with the default final_damping: the
-# same seeds reach the same state before the first final relaxation bitwise (final_damping
-# acts only there), so the two points are the paired test of the final relaxation.
 rate:
   size: 1024
   seeds: 8
   points:
-    paper: {strain_rate: 5.0e-4, final_damping: 1.0}
-    x3: {strain_rate: 1.5e-3, final_damping: 1.0}
-    x10: {strain_rate: 5.0e-3, final_damping: 1.0}
-    x30: {strain_rate: 1.5e-2, final_damping: 1.0}
-    x100: {strain_rate: 5.0e-2, final_damping: 1.0}
-    paper_damping0.3: {strain_rate: 5.0e-4, global_damping: 0.3, final_damping: 0.3}
-    x10_damping0.3: {strain_rate: 5.0e-3, global_damping: 0.3, final_damping: 0.3}
-    mu0_paper: {strain_rate: 5.0e-4, mu: 0.0, final_damping: 1.0}
-    mu0_x10: {strain_rate: 5.0e-3, mu: 0.0, final_damping: 1.0}
-    mu0_x100: {strain_rate: 5.0e-2, mu: 0.0, final_damping: 1.0}
-    paper_final10: {strain_rate: 5.0e-4, final_damping: 10.0}
+    paper: {strain_rate: 5.0e-4}
+    x3: {strain_rate: 1.5e-3}
+    x10: {strain_rate: 5.0e-3}
+    x30: {strain_rate: 1.5e-2}
+    x100: {strain_rate: 5.0e-2}
+    paper_damping0.3: {strain_rate: 5.0e-4, global_damping: 0.3}
+    x10_damping0.3: {strain_rate: 5.0e-3, global_damping: 0.3}
+    mu0_paper: {strain_rate: 5.0e-4, mu: 0.0}
+    mu0_x10: {strain_rate: 5.0e-3, mu: 0.0}
+    mu0_x100: {strain_rate: 5.0e-2, mu: 0.0}
 
 # The adaptive timestep against a fixed dt = 1e-4 on the paper's protocol (its rate and
 # stage strain, adaptive relaxations, from phi = 0.45), at sizes where the low-k shells
@@ -69,7 +63,7 @@ timestep_control:
   sizes: [512, 2048]
   seeds: {512: 8, 2048: 2}
   fixed_timestep: 1.0e-4
-  engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3, final_damping: 1.0}  # as when it began (see rate)
+  engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
 
 # One packing at the paper's scale with the fastest faithful settings: config/engine.yaml
 # alone (the paper's rate and stage strain from its dilute phi = 0.30, adaptive

@@ -105,9 +105,9 @@ final_damping: 10.0         # [mass/time] global damping of the final relaxation
                             # oscillation (residual ~0.3, grain speeds ~1e-2) for 1000+ time units
                             # (N = 1024 and 16000, at dt = 1.7e-4 and 8e-5 alike); from the same
                             # state 2 decays slowly, 3 reaches 5e-5 in 10 time units, 10 and 30
-                            # reach 1e-8 in 2-4; paired test: the rate benchmark's points paper
-                            # (final_damping 1) and paper_final10 (same seeds, same states before
-                            # the first final relaxation)
+                            # reach 1e-8 in 2-4 (README, Final relaxation).  It leaves every stage
+                            # before the first final relaxation as it was, bit for bit
+                            # (tests/test_protocol.py)
 jamming_pressure: 1.0e-3    # [force/length] a relaxed state above this pressure is jammed
 max_cycles: 2000            # compression cycles (rolled-back ones included) before giving up: the
                             # paper's schedule needs ~100 from phi = 0.3

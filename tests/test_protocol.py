@@ -337,3 +337,17 @@ def test_a_stage_too_small_to_land_in_the_window_stops_with_the_cause():
             protocol._roll_back(reading, tried=MIN_STAGE_STRAIN)
     finally:
         lmp.close()
+
+
+def test_final_damping_changes_nothing_before_the_first_final_relaxation(tmp_path_factory):
+    """Same seed, final_damping 10 against the compression's own damping: every stage up
+    to the first final relaxation is the same bit for bit (the pairing the comparison of
+    the two rests on), and both end in balanced packings."""
+    _, damped = packing(tmp_path_factory, "final10", "final_damping=10.0")
+    _, plain = packing(tmp_path_factory, "final5", "final_damping=5.0")  # = global_damping of FAST
+    first = int(np.argmax(damped["trace_kind"].values == "final"))
+    assert first > 0 and plain["trace_kind"].values[first] == "final"
+    for name in ("trace_packing_fraction", "trace_pressure", "trace_md_steps", "trace_timestep", "trace_contacts"):
+        assert np.array_equal(damped[name].values[:first], plain[name].values[:first]), name
+    for ds in (damped, plain):
+        assert max(ds.attrs["max_force_residual"], ds.attrs["max_torque_residual"]) <= 1e-8

@@ -312,8 +312,10 @@ class JammingProtocol:
         if self.progress.strain_cap < MIN_STAGE_STRAIN:
             raise ProtocolError(
                 f"cycle {now.cycle}: every compression stage from P = {saved['last_pressure']:.6g} overshoots the "
-                f"target window (the strain cap fell to {self.progress.strain_cap:.3g}); the final relaxation "
-                f"did not settle this state: raise final_damping or max_final_relaxation_time")
+                f"target window (the strain cap fell to {self.progress.strain_cap:.3g}). If this state lies in the "
+                f"window, its final relaxation failed: the last 'final' line of the log gives the exact residuals "
+                f"(a floor above final_force_tolerance needs a larger tolerance; a state that never settles, a "
+                f"larger final_damping)")
         system.set_timestep(self.lmp, self.progress.timestep)  # the one that was safe there
         system.set_contact_law(self.lmp, self.params.law(self.progress.mu_now), self.params.checks())
         system.restore_snapshot(self.lmp, snapshot)
@@ -450,10 +452,13 @@ class JammingProtocol:
         self._set_damping(p.final_damping)
         self._static_residual = True
         try:
-            return self._relax_to_equilibrium()
+            result = self._relax_to_equilibrium()
         finally:
             self._static_residual = False
-            self._set_damping(p.global_damping)
+        # back to the compression's damping (not on an error: LAMMPS commands after a
+        # failed run could mask the error that explains it)
+        self._set_damping(p.global_damping)
+        return result
 
     def _relax_to_equilibrium(self) -> PackingResult | None:
         p = self.params
@@ -469,7 +474,7 @@ class JammingProtocol:
             budget = min(p.max_relaxation_time, p.max_final_relaxation_time - spent)
             reading, steps, elapsed = self._relax(monitor_target, budget, fixed=False)
             spent += elapsed
-            monitor_settled = elapsed < budget * (1 - 1e-12)
+            monitor_settled = self._at_rest_or_balanced(reading, monitor_target)
             self._record("final", reading, steps)
             if not self._within_target(reading):
                 self._final_failure = (f"left the target window (P = {reading.pressure:.4g}, window "
@@ -480,7 +485,7 @@ class JammingProtocol:
             if max(static.max_force_residual, static.max_torque_residual) <= tolerance:
                 return packing_result(static, self.progress, system.lammps_version(self.lmp),
                                       system.input_deck(self.lmp))
-            if spent >= p.max_final_relaxation_time:
+            if spent >= p.max_final_relaxation_time * (1 - 1e-12):
                 self._final_failure = (f"did not reach final_force_tolerance = {tolerance:g} within "
                                        f"max_final_relaxation_time = {p.max_final_relaxation_time:g} (exact residuals: "
                                        f"force {static.max_force_residual:.3g}, torque {static.max_torque_residual:.3g}; "
