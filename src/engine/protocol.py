@@ -79,6 +79,19 @@ def log(message: str, rank: int) -> None:
 MIN_STAGE_STRAIN = 1.0e-10
 
 
+def monitor_residual(monitor: system.Monitor, mean_diameter: float, static: bool = False) -> float:
+    """max |F_i| / mean contact force, and the same for torques (over mean force x mean
+    radius), from the monitor; the mean normal force from the virial, P = (1/2A) sum F.r
+    with |r| ~ ``mean_diameter``.  ``static``: the net force and torque with the added drag
+    left out.  0 without contacts; inf with contacts but no pressure."""
+    if monitor.contacts > 0 and monitor.pressure > 0:
+        mean_force = 2.0 * monitor.pressure * monitor.area / (monitor.contacts * mean_diameter)
+        force, torque = ((monitor.max_static_force, monitor.max_static_torque) if static
+                         else (monitor.max_force, monitor.max_torque))
+        return max(force / mean_force, 2.0 * torque / (mean_force * mean_diameter))
+    return math.inf if monitor.contacts > 0 else 0.0
+
+
 class JammingProtocol:
     """Runs the protocol for one packing; ``run()`` returns a :class:`PackingResult`."""
 
@@ -147,17 +160,9 @@ class JammingProtocol:
     # ----- readings and running ---------------------------------------------------
     def _read(self) -> Reading:
         monitor = system.read_monitor(self.lmp)
-        residual = 0.0
-        if monitor.contacts > 0 and monitor.pressure > 0:
-            # mean normal force from the virial, P = (1/2A) sum F.r, with |r| ~ mean diameter
-            mean_diameter = self.params.radius_small + self.params.radius_large
-            mean_force = 2.0 * monitor.pressure * monitor.area / (monitor.contacts * mean_diameter)
-            # the final relaxation seeks static balance: its residual leaves the drag out
-            force, torque = ((monitor.max_static_force, monitor.max_static_torque) if self._static_residual
-                             else (monitor.max_force, monitor.max_torque))
-            residual = max(force / mean_force, 2.0 * torque / (mean_force * mean_diameter))
-        elif monitor.contacts > 0:
-            residual = math.inf
+        # the final relaxation seeks static balance: its residual leaves the drag out
+        residual = monitor_residual(monitor, self.params.radius_small + self.params.radius_large,
+                                    static=self._static_residual)
         return Reading(monitor, self._disk_area / monitor.area, residual)
 
     def _next_timestep(self, reading: Reading, affine_speed: float) -> float:
