@@ -351,3 +351,33 @@ def test_final_damping_changes_nothing_before_the_first_final_relaxation(tmp_pat
         assert np.array_equal(damped[name].values[:first], plain[name].values[:first]), name
     for ds in (damped, plain):
         assert max(ds.attrs["max_force_residual"], ds.attrs["max_torque_residual"]) <= 1e-8
+
+
+def test_the_compression_goes_on_at_the_global_damping_after_a_failed_final(monkeypatch):
+    """A final relaxation that gives no packing hands back the compression's damping; one
+    that raises leaves LAMMPS alone (its error is the one to report)."""
+    from engine import lammps_system
+    from engine.protocol import JammingProtocol
+    from engine.runtime import start_lammps
+
+    params = parameters_from_args(FAST, [])
+    lmp = start_lammps()
+    try:
+        protocol = JammingProtocol(params, 16, 1, lmp, verbose=False)
+        protocol._build()
+        calls = []
+        monkeypatch.setattr(lammps_system, "set_damping", lambda _lmp, damping, spin: calls.append(damping))
+        monkeypatch.setattr(protocol, "_relax_to_equilibrium", lambda: None)
+        assert protocol._finish() is None
+        assert calls == [params.final_damping, params.global_damping] and not protocol._static_residual
+        calls.clear()
+
+        def fail():
+            raise RuntimeError("LAMMPS failed")
+
+        monkeypatch.setattr(protocol, "_relax_to_equilibrium", fail)
+        with pytest.raises(RuntimeError, match="LAMMPS failed"):
+            protocol._finish()
+        assert calls == [params.final_damping] and not protocol._static_residual
+    finally:
+        lmp.close()
