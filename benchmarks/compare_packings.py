@@ -26,9 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.correlations import shell_index
+from analysis.correlations import low_k_power
 from analysis.network import network_from_dataset
-from analysis.packing_stats import sliding_fraction
+from analysis.packing_stats import packing_statistics
 from analysis.spectrum import hardy_spectrum_nufft
 from formats.packing import read_packing
 from formats.tables import write_csv
@@ -56,20 +56,12 @@ def same_before_final(a, b) -> bool:
     return i == j and all(np.array_equal(a[name].values[:i], b[name].values[:j]) for name in TRACE)
 
 
-def low_k_power(ds, shells: int) -> float:
-    """A |sigma_1(k)|^2 averaged over the wavevectors of shells 1..shells."""
-    spectrum = hardy_spectrum_nufft(network_from_dataset(ds), shells + 1, 1e-12)
-    index = shell_index(spectrum.k, spectrum.box_length)
-    low = (index >= 1) & (index <= shells)
-    return float(spectrum.box_length**2 * np.mean(np.abs(spectrum.values[0][low]) ** 2))
-
-
 def state(ds, shells: int) -> dict:
-    n = int(ds.attrs["n_particles"])
+    spectrum = hardy_spectrum_nufft(network_from_dataset(ds), shells + 1, 1e-12)
+    stats = packing_statistics(ds)
     return {"phi": float(ds.attrs["packing_fraction"]), "pressure": float(ds.attrs["pressure"]),
-            "z": 2.0 * ds.sizes["contact"] / n,
-            "sliding": sliding_fraction(ds["branch"].values, ds["force"].values, float(ds.attrs["mu"])),
-            "low_k_power": low_k_power(ds, shells)}
+            "z": stats["z"], "sliding": stats["sliding_fraction"],
+            "low_k_power": low_k_power(spectrum.values, spectrum.k, spectrum.box_length, shells)}
 
 
 def compare(first: Path, second: Path, shells: int) -> list[dict]:

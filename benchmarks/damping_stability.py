@@ -71,18 +71,17 @@ def kicked_run(packing: Path, damping: float, kick: float, duration: float, chun
     rng = np.random.default_rng(seed)
     state.velocities = rng.normal(0.0, kick, state.velocities.shape)
     state.omegas = rng.normal(0.0, kick, state.omegas.shape) / state.radii
-    spin_damping = damping * 0.25 * (params.radius_small**2 + params.radius_large**2)  # as the protocol's
     lmp = start_lammps()
     rows = []
     try:
         system.create_system(lmp, state, law, params.checks(), timestep)
-        system.define_monitors(lmp, damping, spin_damping)
-        mass = np.ones(state.n_particles)  # every disk has mass 1 (lammps_system.create_system)
+        system.define_monitors(lmp, damping, params.spin_damping(damping))
         for step in range(1, int(round(duration / chunk)) + 1):
             system.run(lmp, max(1, int(round(chunk / timestep))))
             monitor = system.read_monitor(lmp)
             now = system.read_state(lmp)
-            energy = 0.5 * np.sum(mass[:, None] * now.velocities**2) + 0.25 * np.sum(mass * now.radii**2 * now.omegas**2)
+            # every disk has mass 1 and moment of inertia R^2 / 2 (lammps_system.create_system)
+            energy = 0.5 * np.sum(now.velocities**2) + 0.25 * np.sum(now.radii**2 * now.omegas**2)
             rows.append({"time": step * chunk, "pressure": monitor.pressure, "contacts": monitor.contacts,
                          "sliding": monitor.sliding, "max_speed": monitor.max_speed, "kinetic_energy": energy,
                          "static_residual": monitor_residual(monitor, params.radius_small + params.radius_large,

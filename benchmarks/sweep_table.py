@@ -32,10 +32,10 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.correlations import shell_index
+from analysis.correlations import low_k_power
 from analysis.ensemble import ensemble_dataset
 from analysis.windows import FitWindows
-from formats.spectrum import complex_values, read_spectrum_file
+from formats.spectrum import read_spectrum, read_spectrum_file
 from formats.tables import save_figure, write_csv
 
 COLUMNS = [
@@ -94,15 +94,9 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows
 
 
 def sample_low_k_power(record: dict, low_k_shells: int) -> float:
-    """One packing's A |sigma_1(k)|^2 [force^2/length^2 x area] averaged over the wavevectors
-    of shells 1..low_k_shells (no ensemble mean removed: a per-seed number, for paired
-    comparisons; sigma_1 is the same in the Cartesian and radial frames)."""
-    ds = read_spectrum_file(record["folder"] / record["spectrum"])
-    length, n_max = float(ds.attrs["box_length"]), int(ds.attrs["n_max"])
-    k = 2 * np.pi * np.arange(-n_max, n_max + 1) / length
-    shells = shell_index(k, length)
-    low = (shells >= 1) & (shells <= low_k_shells)
-    return float(length**2 * np.mean(np.abs(complex_values(ds)[0][low]) ** 2))
+    """The low-k power (:func:`analysis.correlations.low_k_power`) of one record's spectrum."""
+    spectrum = read_spectrum(read_spectrum_file(record["folder"] / record["spectrum"]))
+    return low_k_power(spectrum.values, spectrum.k, spectrum.box_length, low_k_shells)
 
 
 def point_row(name: str, x, records: list[dict], settings: dict) -> dict:

@@ -50,6 +50,16 @@ def shell_index(k: np.ndarray, box_length: float) -> np.ndarray:
     return np.rint(np.hypot(nx, ny)).astype(int)
 
 
+def low_k_power(values: np.ndarray, k: np.ndarray, box_length: float, shells: int) -> float:
+    """One sample's A |sigma_1(k)|^2 averaged over the wavevectors of shells 1..``shells``
+    (``values``: its (4, M, M) spectrum; no ensemble mean removed: a per-sample number,
+    for paired comparisons of the same seed; sigma_1 is the same in the Cartesian and
+    radial frames)."""
+    index = shell_index(k, box_length)
+    low = (index >= 1) & (index <= shells)
+    return float(box_length**2 * np.mean(np.abs(values[0][low]) ** 2))
+
+
 def _per_sample_products(values: np.ndarray, area: float) -> np.ndarray:
     """A (s_a - <s_a>)(s_b - <s_b>)^* per sample, real part, (S, 4, 4, M, M), scaled so
     that the sample mean is the unbiased cumulant."""

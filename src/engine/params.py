@@ -93,6 +93,12 @@ class EngineParameters:
         ``rest_speed_fraction`` of the compression's affine speed across a mean diameter."""
         return self.rest_speed_fraction * self.side_strain_rate() * (self.radius_small + self.radius_large)
 
+    def spin_damping(self, damping: float) -> float:
+        """Drag coefficient on spins [mass length^2/time] that goes with the drag ``damping``
+        [mass/time] on velocities: gamma <R^2>/2 (moment of inertia over mass, the two
+        radii weighted alike), so that velocities and spins decay alike."""
+        return damping * 0.25 * (self.radius_small**2 + self.radius_large**2)
+
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
 

@@ -118,15 +118,9 @@ class JammingProtocol:
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
     # ----- set-up -------------------------------------------------------------------
-    def _spin_damping(self, damping: float) -> float:
-        # drag -gamma' w on spins with gamma' = gamma <R^2>/2 (moment of inertia over
-        # mass), so that velocities and spins decay alike
-        p = self.params
-        return damping * 0.25 * (p.radius_small**2 + p.radius_large**2)
-
     def _set_damping(self, damping: float) -> None:
         """The added damping [mass/time] from now on (velocities and spins)."""
-        system.set_damping(self.lmp, damping, self._spin_damping(damping))
+        system.set_damping(self.lmp, damping, self.params.spin_damping(damping))
 
     def _build(self) -> None:
         p = self.params
@@ -137,7 +131,7 @@ class JammingProtocol:
         self.progress.strain_cap = p.stage_strain
         system.start_input_deck(self.lmp)
         system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
-        system.define_monitors(self.lmp, p.global_damping, self._spin_damping(p.global_damping))
+        system.define_monitors(self.lmp, p.global_damping, p.spin_damping(p.global_damping))
         self._remember_radii(state.radii)
 
     def _remember_radii(self, radii: np.ndarray) -> None:
@@ -151,7 +145,7 @@ class JammingProtocol:
         system.start_input_deck(self.lmp)
         system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),
                               self.progress.timestep)
-        system.define_monitors(self.lmp, p.global_damping, self._spin_damping(p.global_damping))
+        system.define_monitors(self.lmp, p.global_damping, p.spin_damping(p.global_damping))
         self._remember_radii(system.read_state(self.lmp).radii)
         if self.verbose:
             log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})",
