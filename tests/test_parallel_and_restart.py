@@ -12,7 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from engine.cell import PeriodicCell
-from engine.lammps_system import read_forces, read_state, restore_system
+from engine.checkpoint import Checkpoint
+from engine.lammps_system import (center_cell, read_forces, read_state, restore_snapshot, restore_system,
+                                  take_snapshot)
 from engine.runtime import start_lammps
 from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
 from formats.packing import read_packing
@@ -128,3 +130,68 @@ def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
     pairs = PeriodicCell(s_default.box).overlapping_pairs(s_default.positions, s_default.radii)
     history = [state.pair_tangential_displacement(pairs) for state in (s_default, s_rebuilt)]
     assert np.max(np.abs(history[0] - history[1])) < 1e-13
+
+
+def _forces_after_restart(restart: Path, contact_law, centre: bool):
+    lmp = start_lammps()
+    restore_system(lmp, restart, contact_law, TEST_CHECKS, 1e-5)
+    if centre:
+        center_cell(lmp)  # straight after read_restart: the hardest case for change_box
+    lmp.command("run 0 post no")
+    box = lmp.extract_box()[:2]
+    result = read_state(lmp), read_forces(lmp), box
+    lmp.close()
+    return result
+
+
+def test_centring_the_cell_translates_it_and_changes_no_force(tmp_path):
+    """center_cell (the start of the final relaxation) moves cell and grains together:
+    the cell ends centred on the origin, every wrapped position, force, torque and
+    history is the same to roundoff, and it works straight after read_restart."""
+    state = random_overlapping_state(seed=4, history_scale=0.01)
+    contact_law = law("A", mu=0.5)
+    restart = tmp_path / "state.restart"
+    lmp = lammps_with(state, contact_law)
+    lmp.command("run 50")
+    lmp.command(f"write_restart {restart}")
+    lmp.close()
+    plain_state, (plain_f, plain_t), plain_box = _forces_after_restart(restart, contact_law, centre=False)
+    moved_state, (moved_f, moved_t), moved_box = _forces_after_restart(restart, contact_law, centre=True)
+
+    assert plain_box[0][0] == 0.0 and plain_box[0][1] == 0.0  # the system starts in [0, L)
+    for axis in (0, 1):
+        assert abs(moved_box[0][axis] + moved_box[1][axis]) < 1e-13
+        assert abs((moved_box[1][axis] - moved_box[0][axis]) - (plain_box[1][axis] - plain_box[0][axis])) < 1e-13
+    # read_state wraps into [0, L) from the cell's corner, which moved with the grains
+    shift = np.mod(plain_state.positions - moved_state.positions + 0.5 * np.array(plain_state.box),
+                   plain_state.box) - 0.5 * np.array(plain_state.box)
+    assert np.max(np.abs(shift)) < 1e-13
+    assert np.max(np.abs(moved_f - plain_f)) < 1e-10 * np.max(np.abs(plain_f))
+    assert np.max(np.abs(moved_t - plain_t)) < 1e-10 * np.max(np.abs(plain_t))
+    assert np.array_equal(moved_state.tangential_displacement, plain_state.tangential_displacement)
+    assert np.array_equal(moved_state.velocities, plain_state.velocities)
+
+
+def test_a_resumed_run_can_undo_the_stage_before_its_checkpoint(tmp_path):
+    """The snapshot before the last stage comes back from before_stage.npz and restores
+    the state bit for bit after a resume (its cell bounds are read back as floats)."""
+    state = random_overlapping_state(seed=6, history_scale=0.01)
+    contact_law = law("A", mu=0.5)
+    lmp = lammps_with(state, contact_law)
+    lmp.command("run 20")
+    before = take_snapshot(lmp)
+    lmp.command("run 20")
+    checkpoint = Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0)
+    checkpoint.write(lmp, {"cycle": 1}, before_stage=(before, {"cycle": 0}))
+    lmp.close()
+
+    _, (snapshot, _) = checkpoint.load()
+    lmp = start_lammps()
+    restore_system(lmp, checkpoint.restart_file, contact_law, TEST_CHECKS, 1e-5)
+    lmp.command("run 5")
+    restore_snapshot(lmp, snapshot)
+    restored = take_snapshot(lmp)
+    lmp.close()
+    for name in ("positions", "velocities", "omegas", "partners", "tangential_displacement"):
+        assert np.array_equal(getattr(restored, name), getattr(before, name)), name
+    assert restored.box_low == before.box_low and restored.box_high == before.box_high

@@ -317,6 +317,19 @@ def test_the_final_relaxation_runs_at_final_damping(made):
     assert drags[0] == params.global_damping and drags[-1] == params.final_damping
 
 
+def test_the_final_relaxation_runs_in_a_centred_cell(made):
+    """Before its final relaxation the cell is moved to be centred on the origin
+    (lammps_system.center_cell), after the compression's deformations: the deck moves
+    the grains, and the file's positions stay wrapped into [0, L)."""
+    _, ds = made
+    lines = ds.attrs["lammps_input"].splitlines()
+    moves = [i for i, line in enumerate(lines) if line.startswith("displace_atoms all move")]
+    finals = [i for i, line in enumerate(lines) if line.startswith("fix hm_drag all viscous")]
+    assert moves and moves[0] < finals[1]
+    positions = ds["position"].values
+    assert positions.min() >= 0.0 and np.all(positions.max(axis=0) < np.array([ds.attrs["box_length_x"], ds.attrs["box_length_y"]]))
+
+
 def test_a_stage_too_small_to_land_in_the_window_stops_with_the_cause():
     """Rolling back a stage whose strain cap would fall below MIN_STAGE_STRAIN (a state
     whose final relaxation keeps failing inside the window) stops with a message naming

@@ -59,7 +59,8 @@ class Checkpoint:
         if saved.get("before_stage") and self.before_stage_file.exists():
             with np.load(self.before_stage_file) as arrays:
                 snapshot = Snapshot(**{f.name: arrays[f.name] for f in fields(Snapshot) if not f.name.startswith("box")},
-                                    box_low=tuple(arrays["box_low"]), box_high=tuple(arrays["box_high"]))
+                                    box_low=tuple(map(float, arrays["box_low"])),
+                                    box_high=tuple(map(float, arrays["box_high"])))
             before = (snapshot, saved["before_stage"])
         return saved["progress"], before
 

@@ -222,6 +222,29 @@ def deform_and_run(lmp, factor: float, steps: int) -> None:
     command(lmp, "unfix hm_deform")
 
 
+def center_cell(lmp) -> None:
+    """Translate the cell and every grain so that the cell is centred on the origin.
+
+    Why: a coordinate x is resolved to ulp(|x|), and a contact force to its stiffness
+    times that.  The compression scales the cell about its centre, which stays at
+    (L_0/2, L_0/2) of the dilute initial cell, so that the grains' coordinates reach
+    ~(L_0 + L)/2; centred, they stay below L/2.  Measured (N = 1024, fixed cell,
+    damping 10): the floor of max_i |F_i| falls from 0.8-1.0e-9 to 0.3-0.4e-9 of the mean
+    contact force (median 1.9e-10 to 5.9e-11), and each grain's residual grows with its
+    coordinates' ulp.
+    A translation changes no relative position beyond that roundoff."""
+    (xlo, ylo, _), (xhi, yhi, _) = lmp.extract_box()[:2]
+    cx, cy = 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
+    if cx == 0.0 and cy == 0.0:
+        return
+    # change_box refuses to run between read_restart and the first run: a run of no
+    # steps claims the restart's per-atom data and moves nothing
+    command(lmp, "run 0 post no")
+    command(lmp, f"change_box all x final {float(xlo - cx)!r} {float(xhi - cx)!r} "
+                 f"y final {float(ylo - cy)!r} {float(yhi - cy)!r} units box")
+    command(lmp, f"displace_atoms all move {float(-cx)!r} {float(-cy)!r} 0.0 units box")
+
+
 def read_monitor(lmp) -> Monitor:
     thermo = lmp.last_thermo()
     return Monitor(step=int(thermo["Step"]), pressure=float(thermo["c_virial_pressure"]),
@@ -368,7 +391,7 @@ def take_snapshot(lmp) -> Snapshot:
 def restore_snapshot(lmp, snapshot: Snapshot) -> None:
     """Put the system back bit for bit into the state of ``snapshot`` (same atoms)."""
     (xlo, ylo), (xhi, yhi) = snapshot.box_low, snapshot.box_high
-    command(lmp, f"change_box all x final {xlo!r} {xhi!r} y final {ylo!r} {yhi!r} units box")
+    command(lmp, f"change_box all x final {float(xlo)!r} {float(xhi)!r} y final {float(ylo)!r} {float(yhi)!r} units box")
     lmp.scatter("x", 1, 3, _double_array(snapshot.positions))
     lmp.scatter("image", 0, 1, _int_array(snapshot.images))
     lmp.scatter("v", 1, 3, _double_array(snapshot.velocities))

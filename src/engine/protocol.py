@@ -445,6 +445,9 @@ class JammingProtocol:
         None if the state does not settle within that budget or leaves the target
         pressure window."""
         p = self.params
+        # the balance it seeks is resolved to the coordinates' roundoff: centred, they
+        # stay below L/2 (lammps_system.center_cell)
+        system.center_cell(self.lmp)
         # the final relaxation only seeks the equilibrium next to this state: stronger
         # damping there ends the self-sustained oscillations that global_damping leaves
         # in some frictional states (config/engine.yaml, final_damping)
