@@ -13,8 +13,7 @@ import numpy as np
 
 from engine.cell import PeriodicCell
 from engine.checkpoint import Checkpoint
-from engine.lammps_system import (center_cell, read_forces, read_state, restore_snapshot, restore_system,
-                                  take_snapshot)
+from engine.lammps_system import center_cell, read_forces, read_state, restore_snapshot, restore_system, take_snapshot
 from engine.runtime import start_lammps
 from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
 from formats.packing import read_packing

@@ -327,7 +327,8 @@ def test_the_final_relaxation_runs_in_a_centred_cell(made):
     finals = [i for i, line in enumerate(lines) if line.startswith("fix hm_drag all viscous")]
     assert moves and moves[0] < finals[1]
     positions = ds["position"].values
-    assert positions.min() >= 0.0 and np.all(positions.max(axis=0) < np.array([ds.attrs["box_length_x"], ds.attrs["box_length_y"]]))
+    sides = np.array([ds.attrs["box_length_x"], ds.attrs["box_length_y"]])
+    assert positions.min() >= 0.0 and np.all(positions.max(axis=0) < sides)
 
 
 def test_a_stage_too_small_to_land_in_the_window_stops_with_the_cause():
