@@ -97,7 +97,10 @@ final_force_tolerance: 1.0e-8    # the same for the final state; also bounds max
 max_final_relaxation_time: 500.0 # [time] cap on the final relaxation before compressing on; it runs
                                  # in rounds of at most max_relaxation_time, each ended by the exact
                                  # check of the balance, and is judged on the static residual (the
-                                 # net force and torque with the added drag left out)
+                                 # net force and torque with the added drag left out).  It gives up
+                                 # before the cap when two successive intervals between rounds each
+                                 # project the residual's decay past the time left (slow creep,
+                                 # measured at N = 16000: 8 % per round; engine.protocol)
 final_damping: 10.0         # [mass/time] global damping of the final relaxation only (fixed cell,
                             # pressure inside the target window): it finds the nearby mechanical
                             # equilibrium and changes no step of the compression.  Measured: at

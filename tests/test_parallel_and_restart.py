@@ -13,7 +13,15 @@ import numpy as np
 
 from engine.cell import PeriodicCell
 from engine.checkpoint import Checkpoint
-from engine.lammps_system import center_cell, read_forces, read_state, restore_snapshot, restore_system, take_snapshot
+from engine.lammps_system import (
+    center_cell,
+    read_forces,
+    read_state,
+    restore_snapshot,
+    restore_system,
+    take_snapshot,
+    translate_cell,
+)
 from engine.runtime import start_lammps
 from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
 from formats.packing import read_packing
@@ -145,21 +153,23 @@ def _forces_after_restart(restart: Path, contact_law, centre: bool):
 
 def test_centring_the_cell_translates_it_and_changes_no_force(tmp_path):
     """center_cell (the start of the final relaxation) moves cell and grains together:
-    the cell ends centred on the origin, every wrapped position, force, torque and
-    history is the same to roundoff, and it works straight after read_restart."""
+    the cell ends exactly centred on the origin with its sides kept, every position
+    relative to the cell, force, torque and history is the same to roundoff, it works
+    straight after read_restart, and a second call moves nothing."""
     state = random_overlapping_state(seed=4, history_scale=0.01)
     contact_law = law("A", mu=0.5)
     restart = tmp_path / "state.restart"
     lmp = lammps_with(state, contact_law)
     lmp.command("run 50")
+    translate_cell(lmp, (3.1, -2.3))  # a centre that is not half a period from the origin
     lmp.command(f"write_restart {restart}")
     lmp.close()
     plain_state, (plain_f, plain_t), plain_box = _forces_after_restart(restart, contact_law, centre=False)
     moved_state, (moved_f, moved_t), moved_box = _forces_after_restart(restart, contact_law, centre=True)
 
-    assert plain_box[0][0] == 0.0 and plain_box[0][1] == 0.0  # the system starts in [0, L)
     for axis in (0, 1):
-        assert abs(moved_box[0][axis] + moved_box[1][axis]) < 1e-13
+        assert abs(0.5 * (plain_box[0][axis] + plain_box[1][axis]) - (3.1, -2.3)[axis]) < 1e-12
+        assert moved_box[0][axis] == -moved_box[1][axis]
         assert abs((moved_box[1][axis] - moved_box[0][axis]) - (plain_box[1][axis] - plain_box[0][axis])) < 1e-13
     # read_state wraps into [0, L) from the cell's corner, which moved with the grains
     shift = np.mod(plain_state.positions - moved_state.positions + 0.5 * np.array(plain_state.box),
@@ -167,13 +177,45 @@ def test_centring_the_cell_translates_it_and_changes_no_force(tmp_path):
     assert np.max(np.abs(shift)) < 1e-13
     assert np.max(np.abs(moved_f - plain_f)) < 1e-10 * np.max(np.abs(plain_f))
     assert np.max(np.abs(moved_t - plain_t)) < 1e-10 * np.max(np.abs(plain_t))
-    assert np.array_equal(moved_state.tangential_displacement, plain_state.tangential_displacement)
+    pairs = PeriodicCell(plain_state.box).overlapping_pairs(plain_state.positions, plain_state.radii)
+    assert len(pairs) > 50
+    assert np.array_equal(moved_state.pair_tangential_displacement(pairs),
+                          plain_state.pair_tangential_displacement(pairs))
     assert np.array_equal(moved_state.velocities, plain_state.velocities)
+
+    lmp = start_lammps()
+    restore_system(lmp, restart, contact_law, TEST_CHECKS, 1e-5)
+    center_cell(lmp)
+    once = take_snapshot(lmp)
+    center_cell(lmp)
+    twice = take_snapshot(lmp)
+    lmp.close()
+    assert np.array_equal(once.positions, twice.positions) and once.box_low == twice.box_low
+
+
+def test_a_rollback_across_the_centring_restores_the_state_before_it(tmp_path):
+    """A stage undone after a final relaxation centred the cell: restore_snapshot restores
+    the snapshot bit for bit.  (It first carries the grains back to the snapshot's frame,
+    which matters only where a rank's sub-domain is narrower than that jump, not on the
+    one rank here.)"""
+    state = random_overlapping_state(seed=7, history_scale=0.01)
+    lmp = lammps_with(state, law("A", mu=0.5))
+    lmp.command("run 20")
+    before = take_snapshot(lmp)
+    center_cell(lmp)
+    lmp.command("run 20")
+    restore_snapshot(lmp, before)
+    restored = take_snapshot(lmp)
+    lmp.close()
+    for name in ("positions", "images", "velocities", "omegas", "partners", "tangential_displacement"):
+        assert np.array_equal(getattr(restored, name), getattr(before, name)), name
+    assert restored.box_low == before.box_low and restored.box_high == before.box_high
 
 
 def test_a_resumed_run_can_undo_the_stage_before_its_checkpoint(tmp_path):
-    """The snapshot before the last stage comes back from before_stage.npz and restores
-    the state bit for bit after a resume (its cell bounds are read back as floats)."""
+    """The snapshot before the last stage comes back from before_stage.npz with its cell
+    bounds as floats (LAMMPS commands take their repr), and restores the state bit for
+    bit after a resume."""
     state = random_overlapping_state(seed=6, history_scale=0.01)
     contact_law = law("A", mu=0.5)
     lmp = lammps_with(state, contact_law)
@@ -185,6 +227,7 @@ def test_a_resumed_run_can_undo_the_stage_before_its_checkpoint(tmp_path):
     lmp.close()
 
     _, (snapshot, _) = checkpoint.load()
+    assert all(type(value) is float for value in snapshot.box_low + snapshot.box_high)
     lmp = start_lammps()
     restore_system(lmp, checkpoint.restart_file, contact_law, TEST_CHECKS, 1e-5)
     lmp.command("run 5")

@@ -320,15 +320,17 @@ def test_the_final_relaxation_runs_at_final_damping(made):
 def test_the_final_relaxation_runs_in_a_centred_cell(made):
     """Before its final relaxation the cell is moved to be centred on the origin
     (lammps_system.center_cell), after the compression's deformations: the deck moves
-    the grains, and the file's positions stay wrapped into [0, L)."""
+    the cell to bounds symmetric about 0, and the grains with it."""
     _, ds = made
     lines = ds.attrs["lammps_input"].splitlines()
     moves = [i for i, line in enumerate(lines) if line.startswith("displace_atoms all move")]
     finals = [i for i, line in enumerate(lines) if line.startswith("fix hm_drag all viscous")]
     assert moves and moves[0] < finals[1]
-    positions = ds["position"].values
-    sides = np.array([ds.attrs["box_length_x"], ds.attrs["box_length_y"]])
-    assert positions.min() >= 0.0 and np.all(positions.max(axis=0) < sides)
+    # change_box all x final XLO XHI y final YLO YHI units box: symmetric about 0, sides kept
+    words = lines[moves[0] - 1].split()
+    assert words[0] == "change_box"
+    xlo, xhi, ylo, yhi = (float(words[i]) for i in (4, 5, 8, 9))
+    assert xlo == -xhi and ylo == -yhi and xhi > 0 and yhi > 0
 
 
 def test_a_stage_too_small_to_land_in_the_window_stops_with_the_cause():
@@ -395,3 +397,26 @@ def test_the_compression_goes_on_at_the_global_damping_after_a_failed_final(monk
         assert calls == [params.final_damping] and not protocol._static_residual
     finally:
         lmp.close()
+
+
+def test_a_final_relaxation_gives_up_only_when_two_intervals_project_past_the_budget():
+    """final_relaxation_is_hopeless on residual histories of known decay: the slow creep
+    measured at N = 16000 (8 % per 50 time units) is hopeless after three rounds, and not
+    before; a fast decay, a single slow interval (a transient) or a residual already
+    below the tolerance are not; a residual that grows twice is."""
+    from engine.protocol import final_relaxation_is_hopeless as hopeless
+
+    creep = [(50.0, 2.62e-6), (100.0, 2.41e-6), (150.0, 2.21e-6)]
+    assert not hopeless(creep[:2], 1e-8, 400.0)  # one interval only
+    assert hopeless(creep, 1e-8, 350.0)
+    # the same decay with the time it needs left (ln(221) / 1.7e-3 per time unit ~ 3200)
+    assert not hopeless(creep, 1e-8, 4000.0)
+    fast = [(50.0, 1e-4), (100.0, 1e-6), (150.0, 1e-8 * 2)]
+    assert not hopeless(fast, 1e-8, 350.0)
+    transient = [(50.0, 1e-5), (100.0, 9.9e-6), (150.0, 1e-7)]  # a plateau, then it falls
+    assert not hopeless(transient, 1e-8, 350.0)
+    stuck_then_fast = [(50.0, 1e-5), (100.0, 1e-7), (150.0, 0.99e-7)]
+    assert not hopeless(stuck_then_fast, 1e-8, 350.0)
+    growing = [(50.0, 1e-6), (100.0, 2e-6), (150.0, 4e-6)]
+    assert hopeless(growing, 1e-8, 1e6)
+    assert not hopeless([(50.0, 1e-6), (100.0, 1e-6), (150.0, 5e-9)], 1e-8, 0.0)  # already there

@@ -230,19 +230,28 @@ def center_cell(lmp) -> None:
     (L_0/2, L_0/2) of the dilute initial cell, so that the grains' coordinates reach
     ~(L_0 + L)/2; centred, they stay below L/2.  Measured (N = 1024, fixed cell,
     damping 10): the floor of max_i |F_i| falls from 0.8-1.0e-9 to 0.3-0.4e-9 of the mean
-    contact force (median 1.9e-10 to 5.9e-11), and each grain's residual grows with its
-    coordinates' ulp.
-    A translation changes no relative position beyond that roundoff."""
+    contact force (median 1.9e-10 to 5.9e-11).  The bounds come out exactly symmetric
+    (and stay so under the compression's scaling about the centre), so a second call
+    moves nothing."""
+    translate_cell(lmp, (0.0, 0.0))
+
+
+def translate_cell(lmp, centre: tuple[float, float]) -> None:
+    """Move the cell, and every grain with it, so that the cell's centre is ``centre``
+    [length]; the cell's sides are kept (exactly, about the origin).  Relative positions
+    change only by the roundoff of the translation."""
     (xlo, ylo, _), (xhi, yhi, _) = lmp.extract_box()[:2]
-    cx, cy = 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
-    if cx == 0.0 and cy == 0.0:
-        return
+    half = (0.5 * (xhi - xlo), 0.5 * (yhi - ylo))
+    offset = (float(centre[0]) - 0.5 * (xlo + xhi), float(centre[1]) - 0.5 * (ylo + yhi))
+    if abs(offset[0]) <= 1e-12 * half[0] and abs(offset[1]) <= 1e-12 * half[1]:
+        return  # already there (to roundoff: the compression scales about the centre)
+    low = (float(centre[0]) - half[0], float(centre[1]) - half[1])
     # change_box refuses to run between read_restart and the first run: a run of no
     # steps claims the restart's per-atom data and moves nothing
     command(lmp, "run 0 post no")
-    command(lmp, f"change_box all x final {float(xlo - cx)!r} {float(xhi - cx)!r} "
-                 f"y final {float(ylo - cy)!r} {float(yhi - cy)!r} units box")
-    command(lmp, f"displace_atoms all move {float(-cx)!r} {float(-cy)!r} 0.0 units box")
+    command(lmp, f"change_box all x final {low[0]!r} {float(centre[0]) + half[0]!r} "
+                 f"y final {low[1]!r} {float(centre[1]) + half[1]!r} units box")
+    command(lmp, f"displace_atoms all move {float(low[0] - xlo)!r} {float(low[1] - ylo)!r} 0.0 units box")
 
 
 def read_monitor(lmp) -> Monitor:
@@ -391,6 +400,10 @@ def take_snapshot(lmp) -> Snapshot:
 def restore_snapshot(lmp, snapshot: Snapshot) -> None:
     """Put the system back bit for bit into the state of ``snapshot`` (same atoms)."""
     (xlo, ylo), (xhi, yhi) = snapshot.box_low, snapshot.box_high
+    # first carry the grains to the snapshot's frame (the final relaxation may have
+    # centred the cell since): an atom then lands on the rank that owns its restored
+    # position, not a fraction of the cell away from it
+    translate_cell(lmp, (0.5 * (xlo + xhi), 0.5 * (ylo + yhi)))
     command(lmp, f"change_box all x final {float(xlo)!r} {float(xhi)!r} y final {float(ylo)!r} {float(yhi)!r} units box")
     lmp.scatter("x", 1, 3, _double_array(snapshot.positions))
     lmp.scatter("image", 0, 1, _int_array(snapshot.images))

@@ -78,6 +78,34 @@ def log(message: str, rank: int) -> None:
 # from jamming to the target window; a cap below it means no stage can land in the window
 MIN_STAGE_STRAIN = 1.0e-10
 
+# a final relaxation gives up early when this many successive intervals between its rounds
+# each project its static residual's decay past the time left: one alone can be a transient
+DECAY_INTERVALS = 2
+
+
+def final_relaxation_is_hopeless(rounds: list[tuple[float, float]], tolerance: float, time_left: float,
+                                 intervals: int = DECAY_INTERVALS) -> bool:
+    """Whether a final relaxation cannot reach ``tolerance`` in ``time_left`` [time], as
+    its last ``intervals`` intervals between rounds each project.
+
+    ``rounds``: (time spent [time], static residual) at the end of each round so far.
+    Over an interval the residual decays at the rate lambda = ln(r_0 / r_1) / (t_1 - t_0);
+    reaching the tolerance from the last residual r then takes ln(r / tolerance) / lambda
+    (never, if lambda <= 0).  Measured at N = 16000 (the paper-scale benchmark): rounds
+    of 50 time units ended at 2.62e-6, 2.41e-6, 2.21e-6, a projected ~3200 time units
+    against the 350 left."""
+    if len(rounds) < intervals + 1:
+        return False
+    last = rounds[-1][1]
+    if last <= tolerance:
+        return False
+    need = math.log(last / tolerance)
+    for (t0, r0), (t1, r1) in zip(rounds[-intervals - 1:-1], rounds[-intervals:], strict=True):
+        rate = math.log(r0 / r1) / (t1 - t0) if r1 > 0.0 and t1 > t0 else math.inf
+        if rate > 0.0 and need / rate <= time_left:
+            return False
+    return True
+
 
 def monitor_residual(monitor: system.Monitor, mean_diameter: float, static: bool = False) -> float:
     """max |F_i| / mean contact force, and the same for torques (over mean force x mean
@@ -469,6 +497,7 @@ class JammingProtocol:
         # below the tolerance so that the exact check passes at the first try
         monitor_target = 0.3 * tolerance
         spent = 0.0
+        rounds: list[tuple[float, float]] = []  # (time spent, static residual) after each round
         while True:
             # rounds of at most max_relaxation_time, each ended by the exact check (which
             # also stops every grain): a monitor that cannot reach its target (a residual
@@ -492,6 +521,14 @@ class JammingProtocol:
                                        f"max_final_relaxation_time = {p.max_final_relaxation_time:g} (exact residuals: "
                                        f"force {static.max_force_residual:.3g}, torque {static.max_torque_residual:.3g}; "
                                        f"P = {reading.pressure:.4g})")
+                return None
+            rounds.append((spent, reading.residual))
+            if final_relaxation_is_hopeless(rounds, tolerance, p.max_final_relaxation_time - spent):
+                self._final_failure = (f"gave up after {spent:.4g} of max_final_relaxation_time = "
+                                       f"{p.max_final_relaxation_time:g}: the static residual ("
+                                       + ", ".join(f"{r:.3g}" for _, r in rounds[-DECAY_INTERVALS - 1:])
+                                       + f" at the ends of the last rounds) decays too slowly to reach "
+                                       f"final_force_tolerance = {tolerance:g} in the time left (P = {reading.pressure:.4g})")
                 return None
             if monitor_settled:  # the monitor met its target but the exact residual did not
                 monitor_target *= 0.3
