@@ -99,11 +99,13 @@ max_final_relaxation_time: 500.0 # [time] cap on the final relaxation before com
                                  # check of the balance, and is judged on the static residual (the
                                  # net force and torque with the added drag left out).  It gives up
                                  # before the cap when two successive intervals between rounds each
-                                 # project the residual's decay past the time left (slow creep,
-                                 # measured at N = 16000: 8 % per round; engine.protocol)
+                                 # project the exact check's residual past 3x the time left (slow
+                                 # creep, measured at N = 16000: 8-10 % per round of 50 time units;
+                                 # engine.protocol.final_relaxation_is_hopeless)
 final_damping: 10.0         # [mass/time] global damping of the final relaxation only (fixed cell,
-                            # pressure inside the target window): it finds the nearby mechanical
-                            # equilibrium and changes no step of the compression.  Measured: at
+                            # pressure inside the target window): it seeks the nearby mechanical
+                            # equilibrium and changes no step before the first final relaxation
+                            # (it slows an overdamped creep, which then may not settle).  Measured: at
                             # global_damping 1 some jammed frictional states keep a self-sustained
                             # oscillation (residual ~0.3, grain speeds ~1e-2) for 1000+ time units
                             # (N = 1024 and 16000, at dt = 1.7e-4 and 8e-5 alike); from the same

@@ -401,22 +401,76 @@ def test_the_compression_goes_on_at_the_global_damping_after_a_failed_final(monk
 
 def test_a_final_relaxation_gives_up_only_when_two_intervals_project_past_the_budget():
     """final_relaxation_is_hopeless on residual histories of known decay: the slow creep
-    measured at N = 16000 (8 % per 50 time units) is hopeless after three rounds, and not
-    before; a fast decay, a single slow interval (a transient) or a residual already
-    below the tolerance are not; a residual that grows twice is."""
+    measured at N = 16000 (8 % per 50 time units) is hopeless after three rounds and not
+    before; only the last two intervals count, over rounds of unequal length; a fast
+    decay, a single slow interval (a transient), a projection within the margin or a
+    residual already below the tolerance are not hopeless; a residual that grows twice is."""
+    from engine.protocol import GIVE_UP_MARGIN
     from engine.protocol import final_relaxation_is_hopeless as hopeless
 
     creep = [(50.0, 2.62e-6), (100.0, 2.41e-6), (150.0, 2.21e-6)]
     assert not hopeless(creep[:2], 1e-8, 400.0)  # one interval only
     assert hopeless(creep, 1e-8, 350.0)
-    # the same decay with the time it needs left (ln(221) / 1.7e-3 per time unit ~ 3200)
-    assert not hopeless(creep, 1e-8, 4000.0)
-    fast = [(50.0, 1e-4), (100.0, 1e-6), (150.0, 1e-8 * 2)]
-    assert not hopeless(fast, 1e-8, 350.0)
-    transient = [(50.0, 1e-5), (100.0, 9.9e-6), (150.0, 1e-7)]  # a plateau, then it falls
-    assert not hopeless(transient, 1e-8, 350.0)
-    stuck_then_fast = [(50.0, 1e-5), (100.0, 1e-7), (150.0, 0.99e-7)]
-    assert not hopeless(stuck_then_fast, 1e-8, 350.0)
-    growing = [(50.0, 1e-6), (100.0, 2e-6), (150.0, 4e-6)]
-    assert hopeless(growing, 1e-8, 1e6)
+    # it needs ln(221) / 1.7e-3 ~ 3200 time units: within the margin of 3 x 1100, not hopeless
+    assert GIVE_UP_MARGIN == 3.0
+    assert not hopeless(creep, 1e-8, 1100.0) and hopeless(creep, 1e-8, 1000.0)
+    # a fast start followed by two slow intervals: the last two decide
+    slowing = [(10.0, 1e-3), (20.0, 1e-6), (70.0, 0.92e-6), (80.0, 0.9e-6)]
+    assert hopeless(slowing, 1e-8, 350.0)
+    # two slow intervals followed by a fast one (rounds of 50, then a short one of 5)
+    quickening = [(50.0, 1e-5), (100.0, 0.95e-5), (150.0, 0.9e-5), (155.0, 1e-7)]
+    assert not hopeless(quickening, 1e-8, 345.0)
+    assert not hopeless([(50.0, 1e-4), (100.0, 1e-6), (150.0, 2e-8)], 1e-8, 350.0)  # fast
+    assert not hopeless([(50.0, 1e-5), (100.0, 9.9e-6), (150.0, 1e-7)], 1e-8, 350.0)  # plateau, then falls
+    assert not hopeless([(50.0, 1e-5), (100.0, 1e-7), (150.0, 0.99e-7)], 1e-8, 350.0)  # falls, then plateau
+    assert hopeless([(50.0, 1e-6), (100.0, 2e-6), (150.0, 4e-6)], 1e-8, 1e6)  # grows
     assert not hopeless([(50.0, 1e-6), (100.0, 1e-6), (150.0, 5e-9)], 1e-8, 0.0)  # already there
+    assert not hopeless([(50.0, 0.0), (100.0, 1e-6), (150.0, 1e-6)], 1e-8, 0.0)  # nothing to project from
+    with pytest.raises(ValueError, match="intervals"):
+        hopeless(creep, 1e-8, 350.0, intervals=0)
+
+
+def test_the_protocol_gives_up_a_creeping_final_relaxation_after_three_rounds(monkeypatch):
+    """The wiring of final_relaxation_is_hopeless into the final relaxation, on a stand-in
+    for the MD (no LAMMPS run): rounds of max_relaxation_time whose exact residual falls
+    8 % per round end after the third, with a message naming the residuals; the same
+    creep with a budget that allows it runs on; a residual at the tolerance succeeds."""
+    import engine.protocol as protocol_module
+    from engine.protocol import JammingProtocol
+
+    params = parameters_from_args(FAST, ["max_relaxation_time=50", "max_final_relaxation_time=500"])
+    protocol = JammingProtocol.__new__(JammingProtocol)
+    protocol.params, protocol._final_failure = params, ""
+    residuals = iter([2.62e-6 * 0.92 ** k for k in range(20)])
+    calls = []
+
+    class Static:
+        def __init__(self, residual):
+            self.max_force_residual, self.max_torque_residual = 0.5 * residual, residual
+
+    def fake_relax(target, budget, fixed):
+        calls.append(budget)
+        return type("R", (), {"residual": 1.0, "pressure": params.target_pressure})(), 1000, budget
+
+    monkeypatch.setattr(protocol, "_relax", fake_relax, raising=False)
+    monkeypatch.setattr(protocol, "_at_rest_or_balanced", lambda reading, target: False, raising=False)
+    monkeypatch.setattr(protocol, "_record", lambda *args: None, raising=False)
+    monkeypatch.setattr(protocol, "_within_target", lambda reading: True, raising=False)
+    monkeypatch.setattr(protocol, "_count_wall_time", lambda: None, raising=False)
+    protocol.progress = type("P", (), {"mu_now": 1.0})()
+    protocol.lmp = None
+    monkeypatch.setattr(protocol_module, "measure_static_packing", lambda lmp, law: Static(next(residuals)))
+    assert protocol._relax_to_equilibrium() is None
+    assert calls == [50.0, 50.0, 50.0]
+    assert protocol._final_failure.startswith("gave up after 150 of max_final_relaxation_time = 500")
+    assert "2.62e-06, 2.41e-06, 2.22e-06" in protocol._final_failure
+
+    params = parameters_from_args(FAST, ["max_relaxation_time=50", "max_final_relaxation_time=1e5"])
+    protocol.params, calls[:] = params, []
+    residuals = iter([2.62e-6 * 0.92 ** k for k in range(200)])
+    monkeypatch.setattr(protocol_module, "measure_static_packing", lambda lmp, law: Static(next(residuals)))
+    monkeypatch.setattr(protocol_module, "packing_result", lambda static, *args: "settled")
+    monkeypatch.setattr(protocol_module.system, "lammps_version", lambda lmp: "", raising=True)
+    monkeypatch.setattr(protocol_module.system, "input_deck", lambda lmp: "", raising=True)
+    assert protocol._relax_to_equilibrium() == "settled"
+    assert len(calls) == 1 + int(np.ceil(np.log(1e-8 / 2.62e-6) / np.log(0.92)))

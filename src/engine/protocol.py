@@ -79,30 +79,40 @@ def log(message: str, rank: int) -> None:
 MIN_STAGE_STRAIN = 1.0e-10
 
 # a final relaxation gives up early when this many successive intervals between its rounds
-# each project its static residual's decay past the time left: one alone can be a transient
+# each project its residual's decay past GIVE_UP_MARGIN times the time left: one interval
+# alone can be a transient, and the margin covers a decay that speeds up (measured at
+# N = 16000: from 8.0 % to 9.9 % per round over 10 rounds, where the projection was 9x the
+# time left).  Code constants, not engine settings: they change no packing that settles
+# within three rounds (every committed reference packing did, in one or two).
 DECAY_INTERVALS = 2
+GIVE_UP_MARGIN = 3.0
 
 
 def final_relaxation_is_hopeless(rounds: list[tuple[float, float]], tolerance: float, time_left: float,
-                                 intervals: int = DECAY_INTERVALS) -> bool:
+                                 intervals: int = DECAY_INTERVALS, margin: float = GIVE_UP_MARGIN) -> bool:
     """Whether a final relaxation cannot reach ``tolerance`` in ``time_left`` [time], as
-    its last ``intervals`` intervals between rounds each project.
+    each of its last ``intervals`` (>= 1) intervals between rounds projects.
 
-    ``rounds``: (time spent [time], static residual) at the end of each round so far.
-    Over an interval the residual decays at the rate lambda = ln(r_0 / r_1) / (t_1 - t_0);
-    reaching the tolerance from the last residual r then takes ln(r / tolerance) / lambda
-    (never, if lambda <= 0).  Measured at N = 16000 (the paper-scale benchmark): rounds
-    of 50 time units ended at 2.62e-6, 2.41e-6, 2.21e-6, a projected ~3200 time units
-    against the 350 left."""
+    ``rounds``: (time spent [time], residual of the exact balance check) at the end of
+    each round so far.  Over an interval the residual decays at the rate
+    lambda = ln(r_0 / r_1) / (t_1 - t_0); reaching the tolerance from the last residual r
+    then takes ln(r / tolerance) / lambda (never, if lambda <= 0), and the interval says
+    "hopeless" when that exceeds ``margin`` * ``time_left``.  Measured at N = 16000 (the
+    paper-scale benchmark): rounds of 50 time units ended at 2.62e-6, 2.41e-6, 2.21e-6, a
+    projected ~3200 time units against the 350 left."""
+    if intervals < 1:
+        raise ValueError(f"intervals must be >= 1, not {intervals}")
     if len(rounds) < intervals + 1:
         return False
     last = rounds[-1][1]
-    if last <= tolerance:
+    if not last > tolerance:
         return False
     need = math.log(last / tolerance)
     for (t0, r0), (t1, r1) in zip(rounds[-intervals - 1:-1], rounds[-intervals:], strict=True):
-        rate = math.log(r0 / r1) / (t1 - t0) if r1 > 0.0 and t1 > t0 else math.inf
-        if rate > 0.0 and need / rate <= time_left:
+        if not (t1 > t0 and 0.0 < r0 < math.inf and 0.0 < r1 < math.inf):
+            return False  # nothing to project from
+        rate = math.log(r0 / r1) / (t1 - t0)
+        if rate > 0.0 and need / rate <= margin * time_left:
             return False
     return True
 
@@ -434,7 +444,8 @@ class JammingProtocol:
         fixed = self.params.relaxation == "fixed"
         while True:
             # within the target window the final relaxation decides (a relaxed state there
-            # may still creep; it has max_final_relaxation_time to settle)
+            # may still creep; it has up to max_final_relaxation_time to settle, less if its
+            # residual's decay shows it cannot: final_relaxation_is_hopeless)
             while self._before_switch() or not self._within_target(reading):
                 reading = self._next_cycle(reading, fixed)
             result = self._finish()
@@ -470,8 +481,9 @@ class JammingProtocol:
     def _finish(self) -> PackingResult | None:
         """Relax to mechanical equilibrium, zero velocities and spins, and verify the
         exact residuals; relax further (within max_final_relaxation_time) if needed.
-        None if the state does not settle within that budget or leaves the target
-        pressure window."""
+        None if the state does not settle within that budget, if its residual decays too
+        slowly to settle within it (final_relaxation_is_hopeless), or if it leaves the
+        target pressure window."""
         p = self.params
         # the balance it seeks is resolved to the coordinates' roundoff: centred, they
         # stay below L/2 (lammps_system.center_cell)
@@ -522,13 +534,16 @@ class JammingProtocol:
                                        f"force {static.max_force_residual:.3g}, torque {static.max_torque_residual:.3g}; "
                                        f"P = {reading.pressure:.4g})")
                 return None
-            rounds.append((spent, reading.residual))
+            # judged on the exact check's residual, the one that decides
+            rounds.append((spent, max(static.max_force_residual, static.max_torque_residual)))
             if final_relaxation_is_hopeless(rounds, tolerance, p.max_final_relaxation_time - spent):
                 self._final_failure = (f"gave up after {spent:.4g} of max_final_relaxation_time = "
-                                       f"{p.max_final_relaxation_time:g}: the static residual ("
+                                       f"{p.max_final_relaxation_time:g}: its exact residual ("
                                        + ", ".join(f"{r:.3g}" for _, r in rounds[-DECAY_INTERVALS - 1:])
-                                       + f" at the ends of the last rounds) decays too slowly to reach "
-                                       f"final_force_tolerance = {tolerance:g} in the time left (P = {reading.pressure:.4g})")
+                                       + f" at the ends of its last rounds; now force {static.max_force_residual:.3g}, "
+                                       f"torque {static.max_torque_residual:.3g}) decays too slowly to reach "
+                                       f"final_force_tolerance = {tolerance:g} within {GIVE_UP_MARGIN:g} times the time "
+                                       f"left (P = {reading.pressure:.4g})")
                 return None
             if monitor_settled:  # the monitor met its target but the exact residual did not
                 monitor_target *= 0.3
