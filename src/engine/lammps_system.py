@@ -241,16 +241,16 @@ def translate_cell(lmp, centre: tuple[float, float]) -> None:
     [length]; the cell's sides are kept (exactly, about the origin).  Relative positions
     change only by the roundoff of the translation."""
     (xlo, ylo, _), (xhi, yhi, _) = lmp.extract_box()[:2]
+    cx, cy = float(centre[0]), float(centre[1])
     half = (0.5 * (xhi - xlo), 0.5 * (yhi - ylo))
-    offset = (float(centre[0]) - 0.5 * (xlo + xhi), float(centre[1]) - 0.5 * (ylo + yhi))
-    if abs(offset[0]) <= 1e-12 * half[0] and abs(offset[1]) <= 1e-12 * half[1]:
+    if abs(cx - 0.5 * (xlo + xhi)) <= 1e-12 * half[0] and abs(cy - 0.5 * (ylo + yhi)) <= 1e-12 * half[1]:
         return  # already there (to roundoff: the compression scales about the centre)
-    low = (float(centre[0]) - half[0], float(centre[1]) - half[1])
+    low = (cx - half[0], cy - half[1])
     # change_box refuses to run between read_restart and the first run: a run of no
     # steps claims the restart's per-atom data and moves nothing
     command(lmp, "run 0 post no")
-    command(lmp, f"change_box all x final {low[0]!r} {float(centre[0]) + half[0]!r} "
-                 f"y final {low[1]!r} {float(centre[1]) + half[1]!r} units box")
+    command(lmp, f"change_box all x final {low[0]!r} {cx + half[0]!r} "
+                 f"y final {low[1]!r} {cy + half[1]!r} units box")
     command(lmp, f"displace_atoms all move {float(low[0] - xlo)!r} {float(low[1] - ylo)!r} 0.0 units box")
 
 

@@ -509,7 +509,7 @@ class JammingProtocol:
         # below the tolerance so that the exact check passes at the first try
         monitor_target = 0.3 * tolerance
         spent = 0.0
-        rounds: list[tuple[float, float]] = []  # (time spent, static residual) after each round
+        rounds: list[tuple[float, float]] = []  # (time spent, exact residual) after each round
         while True:
             # rounds of at most max_relaxation_time, each ended by the exact check (which
             # also stops every grain): a monitor that cannot reach its target (a residual
@@ -525,7 +525,8 @@ class JammingProtocol:
                 return None
             self._count_wall_time()
             static = measure_static_packing(self.lmp, self.params.law(self.progress.mu_now))
-            if max(static.max_force_residual, static.max_torque_residual) <= tolerance:
+            exact = max(static.max_force_residual, static.max_torque_residual)
+            if exact <= tolerance:
                 return packing_result(static, self.progress, system.lammps_version(self.lmp),
                                       system.input_deck(self.lmp))
             if spent >= p.max_final_relaxation_time * (1 - 1e-12):
@@ -535,7 +536,7 @@ class JammingProtocol:
                                        f"P = {reading.pressure:.4g})")
                 return None
             # judged on the exact check's residual, the one that decides
-            rounds.append((spent, max(static.max_force_residual, static.max_torque_residual)))
+            rounds.append((spent, exact))
             if final_relaxation_is_hopeless(rounds, tolerance, p.max_final_relaxation_time - spent):
                 self._final_failure = (f"gave up after {spent:.4g} of max_final_relaxation_time = "
                                        f"{p.max_final_relaxation_time:g}: its exact residual ("
