@@ -3,7 +3,8 @@
 Input: the JSON records of :mod:`run_point` (one per point and seed) and their spectra.
 For each point (the first is the reference):
 
-* cost: mean wall and CPU seconds per packing, peak memory, MD steps;
+* cost: mean wall seconds per packing (over every process of a resumed run), CPU
+  seconds (runs that were not resumed), peak memory, MD steps;
 * final state: packing fraction phi, pressure P, coordination z (mean and standard error
   over seeds), largest force/torque residual, largest balance residuals of Eqs. (div)
   and (mech) over the spectra;
@@ -99,13 +100,20 @@ def sample_low_k_power(record: dict, low_k_shells: int) -> float:
     return low_k_power(spectrum.values, spectrum.k, spectrum.box_length, low_k_shells)
 
 
+def packing_wall_seconds(record: dict) -> float:
+    """Wall seconds [s] of one record's packing, summed over the processes of a resumed run
+    (the packing file's own count); a failed run's last process."""
+    return float(record.get("packing_wall_seconds", record["wall_seconds"]))
+
+
 def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     ok = [r for r in records if r["status"] == "ok"]
     row: dict = {"point": name, "x": x, "runs": len(records), "ok": len(ok)}
     failures = sorted({r.get("error", "") for r in records if r["status"] != "ok"})
     row["failures"] = " | ".join(failures)
-    row["wall_s"] = float(np.mean([r["wall_seconds"] for r in records]))
-    row["cpu_s"] = float(np.mean([r["cpu_seconds"] for r in records]))
+    row["wall_s"] = float(np.mean([packing_wall_seconds(r) for r in records]))
+    whole = [r["cpu_seconds"] for r in records if not r.get("resumed")]  # a resumed record's counts its last process
+    row["cpu_s"] = float(np.mean(whole)) if whole else np.nan
     row["peak_rss_mb"] = float(np.max([r["peak_rss_mb"] for r in records]))
     if not ok:
         return row

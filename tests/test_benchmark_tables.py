@@ -1,0 +1,79 @@
+"""The benchmark sweep table (benchmarks/sweep_table.py) on records of known answer: paired
+differences seed by seed, and the cost of a resumed run counted over all its processes."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from analysis.windows import FitWindows
+from test_ensemble import spectra
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def sweep_table():
+    spec = importlib.util.spec_from_file_location("sweep_table", ROOT / "benchmarks" / "sweep_table.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+SETTINGS = {"low_k_shells": 2, "confidence": 0.95, "windows": FitWindows((1, 4), (0.1, 0.4), 6)}
+PHI = {1: 0.790, 2: 0.793, 3: 0.786}  # the reference's packing fraction per seed, spread as in a sweep
+
+
+def record(folder: Path, seed: int, spectrum: str, phi: float, **cost) -> dict:
+    return {"folder": folder, "seed": seed, "status": "ok", "spectrum": spectrum, "md_steps": 1000 * seed,
+            "packing_fraction": phi, "jamming_packing_fraction": phi - 0.001, "pressure": 10.0, "coordination": 2.8,
+            "sliding_fraction": 0.1, "rollbacks": 0, "max_force_residual": 1e-9, "max_torque_residual": 1e-9,
+            "divergence_residual": 1e-12, "radial_12_residual": 1e-12, "radial_34_residual": 1e-12,
+            "peak_rss_mb": 100.0, "resumed": False, "cpu_seconds": 50.0, "wall_seconds": 60.0,
+            "packing_wall_seconds": 60.0} | cost
+
+
+@pytest.fixture
+def records(tmp_path):
+    """Two points of three seeds on the same spectra; "adaptive" = "fixed" + 0.002 in phi,
+    its seed 2 resumed once (last process 20 s, the packing 300 s in all)."""
+    out = []
+    for point in ("fixed", "adaptive"):
+        folder = tmp_path / point
+        folder.mkdir()
+        for seed, ds in zip(PHI, spectra(3), strict=True):
+            ds.to_netcdf(folder / f"seed{seed}.spectrum.nc")
+            cost = {"resumed": True, "wall_seconds": 20.0, "cpu_seconds": 19.0, "packing_wall_seconds": 300.0} \
+                if (point, seed) == ("adaptive", 2) else {}
+            shift = 0.002 if point == "adaptive" else 0.0
+            out.append(record(folder, seed, f"seed{seed}.spectrum.nc", PHI[seed] + shift, **cost))
+    return out
+
+
+def test_paired_differences_remove_the_seed_scatter(records):
+    fixed, adaptive = sweep_table().sweep_rows(records, ["fixed", "adaptive"], [0, 1], SETTINGS)
+    assert adaptive["pairing"] == "paired"
+    assert adaptive["d_phi"] == pytest.approx(0.002, abs=1e-12)
+    assert adaptive["d_phi_se"] == pytest.approx(0.0, abs=1e-12)  # the seeds' spread (sd 0.0035) cancels
+    assert fixed["phi_se"] == pytest.approx(np.std(list(PHI.values()), ddof=1) / np.sqrt(3))
+    assert adaptive["rel_d_C11_paired"] == pytest.approx(0.0, abs=1e-12)  # same spectra
+    assert np.isfinite(adaptive["C11_low_k"]) and adaptive["C11_low_k"] > 0
+
+
+def test_a_resumed_run_costs_its_packing_time_and_is_left_out_of_cpu(records):
+    fixed, adaptive = sweep_table().sweep_rows(records, ["fixed", "adaptive"], [0, 1], SETTINGS)
+    assert fixed["wall_s"] == pytest.approx(60.0)
+    assert adaptive["wall_s"] == pytest.approx((60.0 + 300.0 + 60.0) / 3)  # not the last process's 20 s
+    assert adaptive["cpu_s"] == pytest.approx(50.0)  # the resumed record's 19 s counts one process only
+    assert adaptive["wall_ratio"] == pytest.approx(140.0 / 60.0)
+
+
+def test_a_failed_run_costs_its_last_process(records):
+    failed = {"folder": records[0]["folder"], "seed": 4, "status": "failed", "error": "timestep refused",
+              "wall_seconds": 7.0, "cpu_seconds": 7.0, "peak_rss_mb": 90.0}
+    rows = sweep_table().sweep_rows(records[:3] + [failed], ["fixed"], [0], SETTINGS, compare=False)
+    assert rows[0]["runs"] == 4 and rows[0]["ok"] == 3
+    assert rows[0]["wall_s"] == pytest.approx((3 * 60.0 + 7.0) / 4)
+    assert rows[0]["failures"] == "timestep refused"
