@@ -56,12 +56,14 @@ rate:
 # The adaptive timestep against a fixed dt = 1e-4 on the paper's protocol (its rate and
 # stage strain, adaptive relaxations, from phi = 0.45), at sizes where the low-k shells
 # say something, same seeds: cost, phi_J, phi, z, P and low-k C_ring_11 side by side.
-# Seeds per size: 8 at N = 512 (the test in distribution); 2 at N = 2048, the cost side by
-# side only (a fixed-dt packing there is ~3e7 MD steps, ~1.2 h on one core: 8 would take
-# ~10 h of this machine beside the reference study).
+# Seeds per size: 16 at N = 512 (the test in distribution: the first 8 left phi_J lower by
+# 2.2 standard errors of the paired difference, so 8 more to tell a bias from chance;
+# ~7 min a seed for both arms on one core); 2 at N = 2048, the cost side by side only (a
+# fixed-dt packing there is ~3e7 MD steps, ~1.2 h on one core: 8 would take ~10 h of this
+# machine beside the reference study).
 timestep_control:
   sizes: [512, 2048]
-  seeds: {512: 8, 2048: 2}
+  seeds: {512: 16, 2048: 2}
   fixed_timestep: 1.0e-4
   engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
 
