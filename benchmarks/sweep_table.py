@@ -3,8 +3,9 @@
 Input: the JSON records of :mod:`run_point` (one per point and seed) and their spectra.
 For each point (the first is the reference):
 
-* cost: mean wall seconds per packing (over every process of a resumed run), CPU
-  seconds (runs that were not resumed), peak memory, MD steps;
+* cost: mean wall seconds per packing (over every process of a resumed run; a packing
+  reused from a study: its file's count), CPU seconds (runs neither resumed nor reused),
+  peak memory, MD steps;
 * final state: packing fraction phi, pressure P, coordination z (mean and standard error
   over seeds), largest force/torque residual, largest balance residuals of Eqs. (div)
   and (mech) over the spectra;
@@ -112,9 +113,11 @@ def point_row(name: str, x, records: list[dict], settings: dict) -> dict:
     failures = sorted({r.get("error", "") for r in records if r["status"] != "ok"})
     row["failures"] = " | ".join(failures)
     row["wall_s"] = float(np.mean([packing_wall_seconds(r) for r in records]))
-    whole = [r["cpu_seconds"] for r in records if not r.get("resumed")]  # a resumed record's counts its last process
+    # a resumed record's CPU time counts its last process; a reused packing's is unknown (null)
+    whole = [r["cpu_seconds"] for r in records if not r.get("resumed") and r.get("cpu_seconds") is not None]
     row["cpu_s"] = float(np.mean(whole)) if whole else np.nan
-    row["peak_rss_mb"] = float(np.max([r["peak_rss_mb"] for r in records]))
+    rss = [r["peak_rss_mb"] for r in records if r.get("peak_rss_mb") is not None]
+    row["peak_rss_mb"] = float(np.max(rss)) if rss else np.nan
     if not ok:
         return row
     row["md_steps"] = float(np.mean([r["md_steps"] for r in ok]))

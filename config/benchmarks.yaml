@@ -36,8 +36,9 @@ schedule:
 # reach wavelengths of ~27 diameters: cost, phi_J, phi, z, sliding fraction, low-k
 # C_ring_11.  The fastest rate indistinguishable from the paper's is the schedule of a
 # reference study.  Long: ~6 h on 2 cores (measured, one core per packing: ~1100 s at the
-# paper's rate, 250-450 s at 3-100x, 70-110 s for mu = 0 at 10-100x); it resumes per packing
-# (./study.sh results/benchmarks/rate.csv).
+# paper's rate, 250-450 s at 3-100x, 70-110 s for mu = 0 at 10-100x), less the paper-rate
+# packings the reference study has made (reuse, below); it resumes per packing
+# (./study.sh results/benchmarks/rate.csv results/benchmarks/rate_N2048.csv).
 rate:
   size: 1024
   seeds: 8
@@ -52,6 +53,14 @@ rate:
     mu0_paper: {strain_rate: 5.0e-4, mu: 0.0}
     mu0_x10: {strain_rate: 5.0e-3, mu: 0.0}
     mu0_x100: {strain_rate: 5.0e-2, mu: 0.0}
+  # The paper's rate is config/engine.yaml's: these points are the reference study's
+  # frictional_A and frictionless packings (config/reference.yaml), bit for bit (measured:
+  # the same phi, MD steps and P). Where that study has made a seed's packing, the point's
+  # record is made from the file (its engine settings, N and seed checked), not run again.
+  reuse: {paper: frictional_A, mu0_paper: frictionless}
+  study_packings: results/reference/packings
+  # the two slowest rates again at N = 2048 (rate_N2048.csv), against the paper's rate there
+  larger: {size: 2048, points: [paper, x3]}
 
 # The adaptive timestep against a fixed dt = 1e-4 on the paper's protocol (its rate and
 # stage strain, adaptive relaxations, from phi = 0.45), at sizes where the low-k shells

@@ -13,8 +13,14 @@ schedule:
   default: {engine: {}}
   rate_5e-1_adaptive: {engine: {strain_rate: 0.5, stage_strain: 0.02}}
 timestep_control: {sizes: [32], seeds: 2, fixed_timestep: 1.0e-4, engine: {}}
+# ci_study is the ci study's frictional_A schedule: at N = 64 its records are read from the
+# study's packings (reuse), not run again
 rate: {size: 32, seeds: 2, points: {x100: {strain_rate: 0.05, initial_packing_fraction: 0.45},
-                                    mu0_x100: {strain_rate: 0.05, initial_packing_fraction: 0.45, mu: 0.0}}}
+                                    mu0_x100: {strain_rate: 0.05, initial_packing_fraction: 0.45, mu: 0.0},
+                                    ci_study: {initial_packing_fraction: 0.45, strain_rate: 0.05, stage_strain: 0.01,
+                                               global_damping: 5.0, max_relaxation_time: 10.0,
+                                               relaxed_force_tolerance: 1.0e-3}},
+       reuse: {ci_study: frictional_A}, study_packings: results/packings, larger: {size: 64, points: [ci_study]}}
 paper_scale: {n: 64, seed: 1, ranks: 2, goal_seconds: 3600,
               engine: {strain_rate: 0.05, stage_strain: 0.01, initial_packing_fraction: 0.45, global_damping: 5.0}}
 tolerance:

@@ -41,6 +41,10 @@ def sweep_points():
     }
     rate = BENCH["rate"]
     sweeps["rate"] = {name: (paper_engine(point), rate["seeds"], rate["size"]) for name, point in rate["points"].items()}
+    if "larger" in rate:  # some points again at a larger N, against the same rate there
+        larger = rate["larger"]
+        sweeps[f"rate_N{larger['size']}"] = {name: (paper_engine(rate["points"][name]), rate["seeds"], larger["size"])
+                                             for name in larger["points"]}
     control = BENCH["timestep_control"]
     for n in control["sizes"]:
         fixed = {"adaptive_timestep": False, "timestep": control["fixed_timestep"]}
@@ -55,6 +59,7 @@ def sweep_points():
 SWEEPS = sweep_points()
 SWEEP_X = {  # what each sweep's points stand for on a plot
     **{sweep: [0, 1] for sweep in SWEEPS if sweep.startswith("timestep_control")},
+    **{sweep: list(range(len(SWEEPS[sweep]))) for sweep in SWEEPS if sweep.startswith("rate_N")},
     "timestep": sorted(BENCH["timestep"]["values"]),
     "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
     "schedule": list(range(len(BENCH["schedule"]))),
@@ -65,8 +70,39 @@ SWEEP_X = {  # what each sweep's points stand for on a plot
 NO_REFERENCE = ("extreme",)  # sweeps whose points are other physics, not approximations
 
 
+def reusable_packings():
+    """{"sweep/point/seedK": packing}: the rate points that name a study's condition (config
+    rate.reuse) whose packing of that N and seed exists under rate.study_packings; their
+    records are made from those files (rule bench_reuse; run_point.py checks that the
+    engine settings are the point's), the rest are run."""
+    rate = BENCH["rate"]
+    found = {}
+    for sweep in (s for s in SWEEPS if s == "rate" or s.startswith("rate_N")):
+        for point, (_, seeds, n) in SWEEPS[sweep].items():
+            if point not in rate.get("reuse", {}):
+                continue
+            for seed in range(1, seeds + 1):
+                path = f"{rate['study_packings']}/{rate['reuse'][point]}/N{n}/seed{seed}.nc"
+                if os.path.exists(path):
+                    found[f"{sweep}/{point}/seed{seed}"] = path
+    return found
+
+
+REUSABLE = reusable_packings()
+
+
+def sweep_engine(sweep, point):
+    return json.dumps(BENCH_BASE_ENGINE | SWEEPS[sweep][point][0], sort_keys=True)
+
+
 def point_engine(wildcards):
-    return json.dumps(BENCH_BASE_ENGINE | SWEEPS[wildcards.sweep][wildcards.point][0], sort_keys=True)
+    return sweep_engine(wildcards.sweep, wildcards.point)
+
+
+def record_key(key):
+    """(sweep, point, seed) of a record's key "sweep/point/seedK"."""
+    sweep, point, seed = key.split("/")
+    return sweep, point, int(seed.removeprefix("seed"))
 
 
 def sweep_records(sweep):

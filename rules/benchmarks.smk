@@ -30,6 +30,36 @@ rule bench_run:
         "--out {output} > {log} 2>&1"
 
 
+# a point's packing that a study already made with the same settings is read, not made again
+ruleorder: bench_reuse > bench_run
+
+
+rule bench_reuse:
+    """The record of a sweep point from a study's packing of the same engine settings, N and
+    seed (config rate.reuse; the engine settings are checked): its spectrum and record."""
+    input:
+        packing=lambda w: REUSABLE[w.key],
+    output:
+        f"{BENCH_DIR}/runs/{{key}}.json",
+    wildcard_constraints:
+        key="|".join(re.escape(key) for key in REUSABLE) or "(?!)",
+    params:
+        engine=lambda w: sweep_engine(*record_key(w.key)[:2]),
+        n=lambda w: SWEEPS[record_key(w.key)[0]][record_key(w.key)[1]][2],
+        seed=lambda w: record_key(w.key)[2],
+        n_max=ANALYSIS["n_max"],
+        tolerance=ANALYSIS["tolerance"],
+        spectrum=lambda w, output: output[0].removesuffix(".json") + ".spectrum.nc",
+    log:
+        f"{BENCH_DIR}/logs/runs/{{key}}.log",
+    conda:
+        STUDY_ENV
+    shell:
+        "python benchmarks/run_point.py --engine-json '{params.engine}' --n {params.n} --seed {params.seed} "
+        "--n-max {params.n_max} --tolerance {params.tolerance} --spectrum {params.spectrum} "
+        "--packing {input.packing} --out {output} > {log} 2>&1"
+
+
 rule bench_sweep:
     """A sweep's table and plot: every point against the sweep's reference point."""
     input:

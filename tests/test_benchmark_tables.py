@@ -4,6 +4,7 @@ differences seed by seed, and the cost of a resumed run counted over all its pro
 from __future__ import annotations
 
 import importlib.util
+import re
 from pathlib import Path
 
 import numpy as np
@@ -77,3 +78,55 @@ def test_a_failed_run_costs_its_last_process(records):
     assert rows[0]["runs"] == 4 and rows[0]["ok"] == 3
     assert rows[0]["wall_s"] == pytest.approx((3 * 60.0 + 7.0) / 4)
     assert rows[0]["failures"] == "timestep refused"
+
+
+def run_point():
+    spec = importlib.util.spec_from_file_location("run_point", ROOT / "benchmarks" / "run_point.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def study_packing(tmp_path_factory):
+    """A small packing made as a study makes it, and the engine settings it was made with (JSON)."""
+    import json
+
+    import yaml
+
+    from engine.simulate import make_packing, parameters_from_args
+
+    settings = yaml.safe_load((ROOT / "tests" / "fast_engine.yaml").read_text())["engine"]
+    engine_json = json.dumps(settings, sort_keys=True)
+    out = tmp_path_factory.mktemp("study") / "seed3.nc"
+    make_packing(parameters_from_args(None, [], engine_json), 32, 3, out, verbose=False)
+    return out, settings
+
+
+def test_a_reused_packing_gives_the_record_of_the_file(study_packing, tmp_path):
+    import json
+
+    from formats.packing import read_packing
+
+    path, settings = study_packing
+    record = run_point().run(json.dumps(settings), 32, 3, 4, 1e-12, tmp_path / "s.spectrum.nc", tmp_path / "ckpt",
+                             reuse=path)
+    a = read_packing(path).attrs
+    assert record["status"] == "ok" and record["reused"] == str(path) and not record["resumed"]
+    assert record["packing_fraction"] == a["packing_fraction"] and record["md_steps"] == a["md_steps"]
+    assert record["wall_seconds"] == record["packing_wall_seconds"] == a["wall_seconds"]  # the file's own cost
+    assert record["cpu_seconds"] is None and record["peak_rss_mb"] is None  # not this process's
+    assert (tmp_path / "s.spectrum.nc").exists() and not (tmp_path / "ckpt").exists()
+
+
+@pytest.mark.parametrize("change, named", [({"mu": 0.5}, "mu: 1.0 != 0.5"), ({"n": 64}, "n_particles: 32 != 64"),
+                                           ({"seed": 4}, "seed: 3 != 4")])
+def test_a_packing_of_other_settings_is_refused_naming_them(study_packing, tmp_path, change, named):
+    import json
+
+    path, settings = study_packing
+    engine = settings | {k: v for k, v in change.items() if k not in ("n", "seed")}
+    with pytest.raises(ValueError, match=re.escape(named)):
+        run_point().run(json.dumps(engine), change.get("n", 32), change.get("seed", 3), 4, 1e-12,
+                        tmp_path / "s.spectrum.nc", tmp_path / "ckpt", reuse=path)
+    assert not (tmp_path / "s.spectrum.nc").exists()

@@ -5,6 +5,7 @@ bad configs refused before any job runs."""
 from __future__ import annotations
 
 import csv
+import json
 import math
 import os
 import re
@@ -369,7 +370,12 @@ def test_tiny_benchmark_target_end_to_end(project):
     tables = {path.stem: read_table(path) for path in bench.glob("*.csv")}
     assert set(tables) == {"timestep", "timestep_unchecked", "schedule", "tolerance", "spectrum_fast_path",
                            "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules", "extreme",
-                           "timestep_control_N32", "paper_scale", "rate", "interval_coverage"}
+                           "timestep_control_N32", "paper_scale", "rate", "rate_N64", "interval_coverage"}
+    # the N = 64 rate point is the ci study's frictional_A schedule: read from its packings, not run again
+    for seed in (1, 2):
+        record = json.loads((bench / "runs" / "rate_N64" / "ci_study" / f"seed{seed}.json").read_text())
+        assert record["reused"] == f"results/packings/frictional_A/N64/seed{seed}.nc" and record["status"] == "ok"
+    assert not list((bench / "runs" / "rate_N64").rglob(".*checkpoint"))
     coverage = tables["interval_coverage"]  # 2 grids x 2 nu x 2 estimators x 2 intervals, 1 sample count
     assert len(coverage) == 16 and all(0.0 <= float(row["coverage"]) <= 1.0 for row in coverage)
     assert {row["interval"] for row in coverage} == {"plain percentile", "expanded percentile"}

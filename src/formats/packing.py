@@ -97,6 +97,23 @@ def _attribute(value: Any) -> Any:
     return value
 
 
+def engine_settings_differences(attrs: dict, settings: dict) -> list[str]:
+    """The engine settings (config/engine.yaml keys) in which a packing file's attributes
+    (``engine_<key>``) differ from ``settings``, each as "key: file value != value";
+    empty when the file was made with exactly these settings."""
+    differences = []
+    for key, value in sorted(settings.items()):
+        stored, wanted = attrs.get(f"engine_{key}"), _attribute(value)
+        if stored is None or not np.array_equal(np.asarray(stored), np.asarray(wanted)):
+            differences.append(f"{key}: {'absent' if stored is None else plain(stored)} != {plain(wanted)}")
+    return differences
+
+
+def plain(value: Any) -> Any:
+    """An attribute value as Python writes it (numpy scalars and arrays as numbers and lists)."""
+    return np.asarray(value).tolist() if isinstance(value, (np.ndarray, np.generic)) else value
+
+
 # the protocol trace: one row per stage (engine.state.StageRecord), along `stage`
 TRACE_UNITS = {
     "cycle": ("1", "compression cycle of the stage"),
