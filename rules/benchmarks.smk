@@ -75,6 +75,7 @@ rule bench_sweep:
         x=lambda w: SWEEP_X[w.sweep],
         low_k_shells=BENCH["low_k_shells"],
         nu_shells=ANALYSIS["nu_shells"],
+        nu_k_max=ANALYSIS["nu_k_max"],
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
         confidence=ANALYSIS["confidence"],
@@ -210,6 +211,7 @@ rule bench_samples:
         resamples=BENCH["samples"]["resamples"],
         confidence=ANALYSIS["confidence"],
         nu_shells=ANALYSIS["nu_shells"],
+        nu_k_max=ANALYSIS["nu_k_max"],
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
     log:

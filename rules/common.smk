@@ -152,11 +152,19 @@ def check_engine_section():
                          "protocol), not in the engine section")
 
 
+def fit_windows():
+    """The analysis section's fit windows (analysis.windows.FitWindows)."""
+    from analysis.windows import FitWindows
+
+    return FitWindows(tuple(ANALYSIS["nu_shells"]), tuple(ANALYSIS["eta_window_fraction"]), ANALYSIS["radii"],
+                      ANALYSIS["nu_k_max"])
+
+
 def check_fit_windows():
     """Bad or empty fit windows stop the workflow here, naming the key (analysis.windows)."""
-    from analysis.windows import FitWindows, window_problems
+    from analysis.windows import window_problems
 
-    windows = FitWindows(tuple(ANALYSIS["nu_shells"]), tuple(ANALYSIS["eta_window_fraction"]), ANALYSIS["radii"])
+    windows = fit_windows()
     for n in SIZES:
         problems = window_problems(windows, ANALYSIS["n_max"], box_length_estimate(n))
         if problems:

@@ -46,3 +46,21 @@ def test_good_windows_pass_and_the_cell_estimate_is_close():
     # the paper: N = 16000 in L ~ 106 at P = 10 (phi ~ 0.80 - 0.84)
     assert estimated_box_length(16000, 0.35, 0.49) == pytest.approx(106, rel=0.03)
     assert math.isfinite(estimated_box_length(64, 0.35, 0.49))
+
+
+def test_a_k_cap_lowers_the_last_shell_with_the_cell():
+    """analysis.nu_k_max: the paper's k in [2 pi / L, ~1] at every N."""
+    windows = FitWindows((1, 8), (0.028, 0.236), 16, nu_k_max=1.0)
+    assert windows.nu_shells_at(27.08) == (1, 4)  # N = 1024: 2 pi 4 / 27.08 = 0.93, 5 would be 1.16
+    assert windows.nu_shells_at(38.3) == (1, 6)  # N = 2048
+    assert windows.nu_shells_at(106.0) == (1, 8)  # the cap never raises the last shell
+    assert windows.nu_shells_at(2 * math.pi * 5) == (1, 5)  # k = 1 exactly is inside
+    assert FitWindows((1, 8), (0.028, 0.236), 16).nu_shells_at(27.08) == (1, 8)  # no cap
+    lo, hi = windows.nu_window(27.08)
+    assert hi == pytest.approx(2 * math.pi * 4.5 / 27.08)
+
+
+def test_a_k_cap_that_leaves_one_shell_is_named():
+    problems = window_problems(FitWindows((1, 8), (0.05, 0.25), 12, nu_k_max=0.5), n_max=16, box_length=14.0)
+    assert any("analysis.nu_k_max = 0.5: leaves shells 1..1" in p for p in problems), problems
+    assert window_problems(FitWindows((1, 8), (0.05, 0.25), 12, nu_k_max=1.0), n_max=16, box_length=14.0) == []

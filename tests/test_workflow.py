@@ -132,6 +132,7 @@ def test_bad_engine_section_fails_before_any_job(project, engine, message):
     ("{nu_shells: [4, 2]}", "analysis.nu_shells = [4, 2]"),
     ("{n_max: 8, nu_shells: [1, 12]}", "exceeds n_max = 8"),
     ("{eta_window_fraction: [0.2, 0.1]}", "analysis.eta_window_fraction = [0.2, 0.1]"),
+    ("{nu_k_max: 0.1}", "analysis.nu_k_max = 0.1: leaves shells 1..0"),
 ])
 def test_bad_fit_windows_fail_before_any_job(project, analysis, message):
     assert_refused_before_any_job(project, "analysis", analysis, message)
