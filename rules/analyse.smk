@@ -24,7 +24,10 @@ rule spectrum:
 rule ensemble:
     """Correlation matrices, V_P(R), exponents and transforms of one condition and size."""
     input:
-        lambda w: condition_spectra(w.condition, w.n),
+        spectra=lambda w: condition_spectra(w.condition, w.n),
+        # the packings too, checked against the spectra's record of them: Snakemake does not
+        # remake a removed packing whose spectrum is still there, so that spectrum would stand
+        packings=lambda w: condition_packings(w.condition, w.n),
     output:
         ensemble_path("{condition}", "{n}"),
     params:
@@ -41,9 +44,9 @@ rule ensemble:
     conda:
         STUDY_ENV
     shell:
-        "python -m analysis.ensemble {input} --out {output} --nu-shells {params.nu_shells} "
+        "python -m analysis.ensemble {input.spectra} --out {output} --nu-shells {params.nu_shells} "
         "--eta-window-fraction {params.eta_window} --n-radii {params.radii} --confidence {params.confidence} "
-        "--resamples {params.resamples} > {log} 2>&1"
+        "--resamples {params.resamples} --packings {input.packings} > {log} 2>&1"
 
 
 rule structure:

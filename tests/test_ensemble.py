@@ -127,3 +127,32 @@ def test_a_k_cap_fits_nu_over_the_shells_below_it(tmp_path, capsys):
     assert main([*map(str, paths), "--out", str(tmp_path / "f.nc"), "--nu-shells", "1", "8", "--nu-k-max", "0.5",
                  *common]) != 0
     assert "--nu-k-max 0.5 leaves shells 1..1" in capsys.readouterr().err and not (tmp_path / "f.nc").exists()
+
+
+def test_a_stale_spectrum_is_refused_naming_it(tmp_path, capsys):
+    """A spectrum whose packing was removed or made again since (its recorded sha256 is not
+    the packing file's) stops the ensemble before anything is written."""
+    from analysis.spectrum_file import file_sha256
+
+    spectra_paths, packings = [], []
+    for i, ds in enumerate(spectra(3)):
+        packings.append(tmp_path / f"p{i}.nc")
+        packings[-1].write_bytes(f"packing {i}".encode())  # only its bytes matter here
+        ds.attrs["source_packing_sha256"] = file_sha256(packings[-1])
+        spectra_paths.append(tmp_path / f"s{i}.nc")
+        ds.to_netcdf(spectra_paths[-1])
+    common = ["--nu-shells", "1", "3", "--eta-window-fraction", "0.1", "0.25", "--n-radii", "16",
+              "--confidence", "0.95", "--resamples", "20"]
+    assert main([*map(str, spectra_paths), "--out", str(tmp_path / "e.nc"), *common,
+                 "--packings", *map(str, packings)]) == 0
+    packings[1].write_bytes(b"packing 1, made again")
+    packings[2].unlink()
+    assert main([*map(str, spectra_paths), "--out", str(tmp_path / "f.nc"), *common,
+                 "--packings", *map(str, packings)]) == 1
+    err = capsys.readouterr().err
+    assert f"{spectra_paths[1]}: computed from another version of {packings[1]}" in err
+    assert f"{spectra_paths[2]}: its packing {packings[2]} does not exist" in err
+    assert str(spectra_paths[0]) not in err and not (tmp_path / "f.nc").exists()
+    with pytest.raises(SystemExit):
+        main([*map(str, spectra_paths), "--out", str(tmp_path / "g.nc"), *common, "--packings", str(packings[0])])
+    assert "--packings: 1 files for 3 spectra" in capsys.readouterr().err

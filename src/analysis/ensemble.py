@@ -3,9 +3,11 @@
     python -m analysis.ensemble SPECTRUM.nc [SPECTRUM.nc ...] --out ENSEMBLE.nc \\
         (--nu-shells LO HI [--nu-k-max K] | --nu-window K_LO K_HI) \\
         (--eta-window-fraction F_LO F_HI | --eta-window R_LO R_HI) [--torque-window K_LO K_HI] \\
-        (--radii R1 R2 ... | --n-radii N) --confidence C --resamples B
+        (--radii R1 R2 ... | --n-radii N) --confidence C --resamples B [--packings P1.nc P2.nc ...]
 
-(the workflow passes config/schema.yaml's analysis values: radii, confidence, resamples)
+(the workflow passes config/schema.yaml's analysis values: radii, confidence, resamples,
+and the packing of each spectrum, in the same order: a spectrum not computed from the
+packing file there now, a stale one, is refused before anything is written)
 
 Windows relative to the cell (shells, fractions of L; ``analysis.windows``) are what the
 workflow passes; absolute ones (1/length, length) are for use by hand.
@@ -56,6 +58,7 @@ from formats.spectrum import COMPONENTS, complex_values, read_spectrum_file
 from .cli import increasing_range, refuse, run_reporting_bad_input, writable_output
 from .correlations import block_average, correlation_matrices
 from .fits import Exponent, bootstrap_exponent, expanded_tail, grid_model_exponent, log_slope, percentile_interval
+from .spectrum_file import stale_spectra
 from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
 from .windows import capped_shells, radius_window, shell_window, variance_radii
@@ -194,6 +197,8 @@ def argument_problems(args: argparse.Namespace) -> list[str]:
     problems = []
     if len(args.spectra) < 2:
         problems.append(f"{len(args.spectra)} spectrum file(s): an ensemble needs at least 2 samples")
+    if args.packings is not None and len(args.packings) != len(args.spectra):
+        problems.append(f"--packings: {len(args.packings)} files for {len(args.spectra)} spectra (one per spectrum)")
     problems += increasing_range("--nu-shells", args.nu_shells, low=1, low_included=True)
     if args.nu_k_max is not None and not (args.nu_shells and args.nu_k_max > 0):
         problems.append(f"--nu-k-max {args.nu_k_max:g}: caps --nu-shells' last shell; needs --nu-shells and a k > 0")
@@ -232,10 +237,14 @@ def main(argv: list[str] | None = None) -> int:
                        help="this many radii, log-spaced from min(1, R_lo) to max(L/4, R_hi) (config analysis.radii)")
     parser.add_argument("--confidence", type=float, required=True, help="of the intervals (config analysis.confidence)")
     parser.add_argument("--resamples", type=int, required=True, help="bootstrap resamples (config analysis.resamples)")
+    parser.add_argument("--packings", type=Path, nargs="+", default=None,
+                        help="the packing of each spectrum, in order: a spectrum not made from it is refused")
     args = parser.parse_args(argv)
     refuse(parser, argument_problems(args))
 
     def step() -> None:
+        if args.packings is not None and (stale := stale_spectra(args.spectra, args.packings)):
+            raise ValueError("stale spectra (delete them and run again): " + "; ".join(stale))
         spectra = [read_spectrum_file(path) for path in args.spectra]
         length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
         shells = capped_shells(tuple(args.nu_shells), args.nu_k_max, length) if args.nu_shells else None

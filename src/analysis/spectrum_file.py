@@ -18,7 +18,7 @@ import xarray as xr
 
 from formats.netcdf import write_atomically
 from formats.packing import read_packing
-from formats.spectrum import Spectrum, spectrum_dataset
+from formats.spectrum import Spectrum, read_spectrum_file, spectrum_dataset
 
 from .balance import balance_residuals
 from .cli import refuse, run_reporting_bad_input, writable_output
@@ -35,6 +35,26 @@ def checked_spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, 
                              "radial_34_residual": residuals.radial_34})
 
 
+def file_sha256(path: Path) -> str:
+    """SHA-256 of a file's bytes (hex): what a spectrum records of the packing it came from."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def stale_spectra(spectra: list[Path], packings: list[Path]) -> list[str]:
+    """Spectrum files not computed from the packing file beside them (same order), each
+    naming both: a packing removed or made again since leaves its old spectrum behind, and
+    Snakemake does not remake a missing intermediate file whose consumers exist."""
+    problems = []
+    for spectrum, packing in zip(spectra, packings, strict=True):
+        if not Path(packing).exists():
+            problems.append(f"{spectrum}: its packing {packing} does not exist")
+            continue
+        recorded = read_spectrum_file(spectrum).attrs.get("source_packing_sha256")
+        if recorded != file_sha256(packing):
+            problems.append(f"{spectrum}: computed from another version of {packing} (sha256 differs)")
+    return problems
+
+
 def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float, method: str = "nufft") -> xr.Dataset:
     """Compute the Hardy spectrum of ``packing`` up to shell ``n_max`` (NUFFT at relative
     ``tolerance``, or the direct sum), check its balance identities and write ``out``."""
@@ -49,7 +69,7 @@ def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float, m
         raise ValueError(f"unknown method {method!r} (expected 'nufft' or 'direct')")
     result = checked_spectrum_dataset(spectrum, method, tolerance, dict(ds.attrs), network.n_particles)
     result.attrs["source_packing"] = str(packing)
-    result.attrs["source_packing_sha256"] = hashlib.sha256(Path(packing).read_bytes()).hexdigest()
+    result.attrs["source_packing_sha256"] = file_sha256(packing)
     write_atomically(result, out)
     return result
 
