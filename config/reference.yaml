@@ -36,7 +36,9 @@ analysis:
   n_max: 48                     # k up to 2 pi 48 / L ~ 8 at N = 2048 (L ~ 38), past the first peak
   tolerance: 1.0e-12
   nu_shells: [1, 6]             # k in [2 pi/L, ~1] at N = 2048 (L ~ 38): the paper's window scaled
-  nu_k_max: 1.0                 # and at N = 1024 (L ~ 27) shells 1-4, k <= 0.93: the paper's k <~ 1 at both
+  nu_k_max: 1.0                 # and at N = 1024 (L ~ 27) shells 1-4, k <= 0.93: k <~ 1 at both (set before
+                                # any N = 1024 ensemble was seen); from the estimated L (6.006 shells at
+                                # 2048), so every condition of one N shares its shells
   eta_window_fraction: [0.028, 0.236]  # the paper's R in [3, 25] at L ~ 106, as fractions of L
   radii: 16
   field_cutoff: 2.0

@@ -95,7 +95,7 @@ properties:
         maxItems: 2
         default: [1, 8]
       nu_k_max:
-        description: "[1/length] cap of the nu window: at each N its last shell is the largest n <= nu_shells' last with 2 pi n / L <= nu_k_max (the paper's k in [2 pi/L, ~1] at every N); null: nu_shells alone, the same shells at every N"
+        description: "[1/length] cap of the nu window: at each N its last shell is the largest n <= nu_shells' last with 2 pi n / L <= nu_k_max, L the cell side estimated for N (the same shells for every condition at one N; k in [2 pi/L, ~1] at every N); null: nu_shells alone, the same shells at every N"
         type: [number, "null"]
         exclusiveMinimum: 0
         default: null

@@ -31,8 +31,7 @@ rule ensemble:
     output:
         ensemble_path("{condition}", "{n}"),
     params:
-        nu_shells=" ".join(map(str, ANALYSIS["nu_shells"]))
-        + (f" --nu-k-max {ANALYSIS['nu_k_max']}" if ANALYSIS["nu_k_max"] is not None else ""),
+        nu_shells=lambda w: " ".join(map(str, nu_shells(w.n))),  # the same for every condition at this N
         eta_window=" ".join(map(str, ANALYSIS["eta_window_fraction"])),
         radii=ANALYSIS["radii"],
         confidence=ANALYSIS["confidence"],

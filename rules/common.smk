@@ -96,6 +96,13 @@ def structure_shells(n):
     return max(int(ANALYSIS["structure_k_max"] * box_length_estimate(n) / (2 * math.pi)), ANALYSIS["nu_shells"][1])
 
 
+def nu_shells(n):
+    """The nu window's shells at N (analysis.nu_shells, the last capped at analysis.nu_k_max
+    on the estimated cell side): fixed per N before any packing, so that every condition
+    at one N is fitted over the same shells (their cells differ by a few per cent)."""
+    return list(fit_windows().nu_shells_at(box_length_estimate(n)))
+
+
 def box_length_estimate(n):
     """The cell side of N disks at the target, estimated before any packing (analysis.windows)."""
     from analysis.windows import estimated_box_length
@@ -255,7 +262,7 @@ def figure_inputs():
 
 FIGURE_INPUTS = figure_inputs()
 FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]},
-                 "structure_compression": {"low_shells": list(ANALYSIS["nu_shells"])}}
+                 "structure_compression": {"low_shells": nu_shells(max(SIZES))}}
 
 
 def figure_code(figure):

@@ -61,7 +61,7 @@ else:
         params:
             confidence=ANALYSIS["confidence"],
             resamples=ANALYSIS["resamples"],
-            low_shells=ANALYSIS["nu_shells"],
+            low_shells=nu_shells(max(SIZES)),
             roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
             rolling_sensitivity={c: r for c, (r, _) in ROLLING_SENSITIVITY.items()},
         log:

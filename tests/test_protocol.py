@@ -153,8 +153,15 @@ def test_the_protocol_only_compresses(made):
     assert rows[-1].kind == "final" and rows[-1].pressure == pytest.approx(ds.attrs["pressure"], rel=1e-3)
     for i, row in enumerate(rows):
         if row.kind == "rollback":
-            before = [r for r in rows[:i] if r.kind == "compress"][-1]
+            stage = max(j for j in range(i) if rows[j].kind == "compress")
+            before = rows[stage]
             assert row.log_strain == pytest.approx(before.log_strain - before.strain, abs=1e-12)
+            # the row reads the restored state (the one the stage started from), not the overshoot
+            start = rows[stage - 1]
+            assert row.packing_fraction == start.packing_fraction
+            assert row.contacts == start.contacts
+            # P to 1e-6: the damping forces in it were read at mid-step velocities there, full-step here
+            assert row.pressure == pytest.approx(start.pressure, rel=1e-6, abs=1e-12)
     assert sum(row.md_steps for row in rows) == ds.attrs["md_steps"]
     assert packing_problems(ds) == []  # the checks every packing of a result passes (analysis.packing_checks)
 

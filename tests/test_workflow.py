@@ -68,6 +68,17 @@ def test_dag_of_every_shipped_config_builds(project, config):
         assert "skipping finite_size" in result.stderr
 
 
+def test_the_k_cap_gives_every_condition_of_one_n_the_same_shells(project):
+    """config/reference.yaml's nu_k_max = 1: shells 1-4 at N = 1024 and 1-6 at N = 2048 (on
+    the estimated cell side), the same for every condition, whose cells differ by ~3 %."""
+    result = snakemake(project, "-n", "-p", "--configfile", "config/reference.yaml")
+    shells = {}
+    for match in re.finditer(r"--out \S+/ensembles/(\w+)/N(\d+)\.nc --nu-shells (\d+) (\d+) ", result.stdout):
+        condition, n, lo, hi = match.groups()
+        shells.setdefault(int(n), set()).add((int(lo), int(hi)))
+    assert shells == {1024: {(1, 4)}, 2048: {(1, 6)}}
+
+
 def test_dag_of_the_benchmark_target_builds(project):
     result = snakemake(project, "-n", "benchmarks")
     for rule in ("bench_run", "bench_sweep", "bench_fast_path", "bench_throughput", "bench_large_n", "bench_samples",

@@ -14,6 +14,7 @@ import weakref
 from dataclasses import dataclass
 
 import numpy as np
+from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, LMP_TYPE_VECTOR
 
 from .contact_law import LawParameters
 from .plugin_abi import (
@@ -255,12 +256,18 @@ def translate_cell(lmp, centre: tuple[float, float]) -> None:
 
 
 def read_monitor(lmp) -> Monitor:
-    thermo = lmp.last_thermo()
-    return Monitor(step=int(thermo["Step"]), pressure=float(thermo["c_virial_pressure"]),
-                   contacts=float(thermo["c_contacts[1]"]), sliding=float(thermo["c_contacts[2]"]),
-                   max_force=float(thermo["c_hm_max[1]"]), max_torque=float(thermo["c_hm_max[2]"]),
-                   max_speed=float(thermo["c_hm_max[3]"]), max_static_force=float(thermo["c_hm_max[4]"]),
-                   max_static_torque=float(thermo["c_hm_max[5]"]), area=float(thermo["Volume"]),
+    """The monitors of the current state, as the thermo output at the end of the last run
+    (or ``run 0``) computed them.  Read from the computes themselves: LAMMPS's
+    ``last_thermo()`` keeps the previous run's values after a ``run 0`` at the same
+    timestep (after a rollback, the overshoot's), though the computes are evaluated anew."""
+    contacts = lmp.numpy.extract_compute("contacts", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR)
+    largest = lmp.numpy.extract_compute("hm_max", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR)
+    return Monitor(step=int(lmp.get_thermo("step")),
+                   pressure=float(lmp.extract_compute("virial_pressure", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR)),
+                   contacts=float(contacts[0]), sliding=float(contacts[1]),
+                   max_force=float(largest[0]), max_torque=float(largest[1]), max_speed=float(largest[2]),
+                   max_static_force=float(largest[3]), max_static_torque=float(largest[4]),
+                   area=float(lmp.get_thermo("vol")),
                    collision_time=float(lmp.extract_variable(COLLISION_TIME_VARIABLE)))
 
 
