@@ -178,8 +178,20 @@ def check_fit_windows():
             raise ValueError(f"config (N = {n}): " + "; ".join(problems))
 
 
+def check_no_orphan_spectra():
+    """A spectrum whose packing is gone (removed to be made again) stops the workflow here,
+    naming it: Snakemake does not remake a missing intermediate file whose consumers'
+    inputs exist, so the spectrum would stand for a packing that no longer exists."""
+    orphans = [spectrum_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c)
+               if os.path.exists(spectrum_path(c, n, s)) and not os.path.exists(packing_path(c, n, s))]
+    if orphans:
+        raise ValueError(f"{len(orphans)} spectrum file(s) without their packing, e.g. {orphans[0]}: delete them "
+                         "(their packings are to be made again), then run again")
+
+
 check_conditions_and_roles()
 check_engine_section()
+check_no_orphan_spectra()
 ENGINE = {name: condition_engine(name) for name in CONDITIONS}
 
 

@@ -79,6 +79,19 @@ def test_the_k_cap_gives_every_condition_of_one_n_the_same_shells(project):
     assert shells == {1024: {(1, 4)}, 2048: {(1, 6)}}
 
 
+def test_a_spectrum_without_its_packing_stops_the_workflow(project):
+    """A packing removed to be made again, its spectrum left: refused before any job, the
+    file named (Snakemake itself would keep the spectrum and never remake the packing)."""
+    orphan = project / "results" / "orphan" / "spectra" / "frictional_A" / "N64" / "seed2.nc"
+    orphan.parent.mkdir(parents=True)
+    orphan.write_bytes(b"an old spectrum")
+    result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--config", "results=results/orphan",
+                       check=False)
+    assert result.returncode != 0 and "1 spectrum file(s) without their packing" in result.stderr + result.stdout
+    assert "results/orphan/spectra/frictional_A/N64/seed2.nc" in result.stderr + result.stdout
+    shutil.rmtree(project / "results" / "orphan")
+
+
 def test_dag_of_the_benchmark_target_builds(project):
     result = snakemake(project, "-n", "benchmarks")
     for rule in ("bench_run", "bench_sweep", "bench_fast_path", "bench_throughput", "bench_large_n", "bench_samples",
