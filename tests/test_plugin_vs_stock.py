@@ -28,9 +28,12 @@ FAST = Path(__file__).with_name("fast_engine.yaml")
 
 def shaken_packing(tmp_path) -> DiskState:
     out = tmp_path / "packing.nc"
-    # seed 1: with seed 4 one contact sits at the Coulomb threshold, where the two codes'
-    # roundings of |F_t| > mu F_n part ways (relative force differences 2e-8, not 1e-10)
-    make_packing(parameters_from_args(FAST, ["mu=0.5"]), 64, 1, out, verbose=False)
+    # seed 2 (measured with the engine of 2026-12-15: largest relative force difference
+    # <= 5.2e-9 over the trajectory): in other seeds' packings a contact crosses the Coulomb
+    # threshold, where the two codes' roundings of |F_t| > mu F_n part ways (seed 1: 1.0e-8
+    # at the end; seed 3: 3e-7). The packing depends on the protocol, so a change there can
+    # move this choice.
+    make_packing(parameters_from_args(FAST, ["mu=0.5"]), 64, 2, out, verbose=False)
     ds = read_packing(out)
     rng = np.random.default_rng(0)
     n = ds.sizes["particle"]

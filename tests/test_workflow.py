@@ -90,6 +90,8 @@ def test_a_spectrum_without_its_packing_stops_the_workflow(project):
     assert result.returncode != 0 and "1 spectrum file(s) without their packing" in result.stderr + result.stdout
     assert "results/orphan/spectra/frictional_A/N64/seed2.nc" in result.stderr + result.stdout
     shutil.rmtree(project / "results" / "orphan")
+    if not any((project / "results").iterdir()):  # later tests check that a refused run leaves no results/
+        (project / "results").rmdir()
 
 
 def test_dag_of_the_benchmark_target_builds(project):

@@ -14,7 +14,6 @@ import weakref
 from dataclasses import dataclass
 
 import numpy as np
-from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, LMP_TYPE_VECTOR
 
 from .contact_law import LawParameters
 from .plugin_abi import (
@@ -253,6 +252,11 @@ def translate_cell(lmp, centre: tuple[float, float]) -> None:
     command(lmp, f"change_box all x final {low[0]!r} {cx + half[0]!r} "
                  f"y final {low[1]!r} {cy + half[1]!r} units box")
     command(lmp, f"displace_atoms all move {float(low[0] - xlo)!r} {float(low[1] - ylo)!r} 0.0 units box")
+
+
+# LAMMPS's library constants (lammps.constants), not imported: the lammps module is loaded
+# only once MPICH is (runtime.start_lammps)
+LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, LMP_TYPE_VECTOR = 0, 0, 1
 
 
 def read_monitor(lmp) -> Monitor:
