@@ -406,6 +406,46 @@ def test_the_compression_goes_on_at_the_global_damping_after_a_failed_final(monk
         lmp.close()
 
 
+def test_a_state_restored_into_the_window_gets_a_stage_before_another_final(monkeypatch):
+    """After an unsettled final relaxation the protocol compresses on; when that stage
+    overshoots and is undone, the restored state (in the window, the one that did not
+    settle) gets another stage before any final relaxation (the run loop, on a stand-in
+    for the stages: no MD)."""
+    from engine.protocol import JammingProtocol
+    from engine.runtime import start_lammps
+
+    params = parameters_from_args(FAST, [])
+    in_window = type("R", (), {"pressure": params.target_pressure})()
+    lmp = start_lammps()
+    try:
+        protocol = JammingProtocol(params, 16, 1, lmp, verbose=False)
+        calls = []
+
+        def finish():
+            calls.append("final")
+            return None if calls.count("final") == 1 else "packing"
+
+        def after_unsettled_final(fixed):  # compressed on, overshot, undone: back in the window
+            calls.append("stage undone")
+            protocol._stage_pending = True
+            return in_window
+
+        def next_cycle(reading, fixed):  # a stage kept in the window
+            calls.append("stage kept")
+            protocol._stage_pending = False
+            return in_window
+
+        monkeypatch.setattr(protocol, "_read", lambda: in_window)
+        monkeypatch.setattr(protocol, "_save_structure", lambda reading: None)
+        monkeypatch.setattr(protocol, "_finish", finish)
+        monkeypatch.setattr(protocol, "_after_unsettled_final", after_unsettled_final)
+        monkeypatch.setattr(protocol, "_next_cycle", next_cycle)
+        assert protocol.run() == "packing"
+        assert calls == ["final", "stage undone", "stage kept", "final"]
+    finally:
+        lmp.close()
+
+
 def test_a_final_relaxation_gives_up_only_when_two_intervals_project_past_the_budget():
     """final_relaxation_is_hopeless on residual histories of known decay: the slow creep
     measured at N = 16000 (8 % per 50 time units) is hopeless after three rounds and not

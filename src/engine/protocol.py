@@ -152,6 +152,9 @@ class JammingProtocol:
         self._clock = time.perf_counter()
         self._final_failure = ""  # why the last final relaxation gave no packing (for the log)
         self._static_residual = False  # the residual without the added drag (final relaxation)
+        # a state restored by a rollback gets a stage before any final relaxation: one in the
+        # window is the state whose final relaxation did not settle (_after_unsettled_final)
+        self._stage_pending = False
         self._disk_area = 0.0
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
 
@@ -359,6 +362,7 @@ class JammingProtocol:
         system.refresh(self.lmp)
         restored = self._read()
         self._record("rollback", restored, 0, strain=0.0)
+        self._stage_pending = True
         return restored
 
     def _cycle(self, fixed: bool) -> Reading:
@@ -379,6 +383,7 @@ class JammingProtocol:
         return reading
 
     def _accept(self, reading: Reading, jammed: bool) -> None:
+        self._stage_pending = False
         progress = self.progress
         progress.last_jammed, progress.last_pressure = jammed, reading.pressure
         if jammed:
@@ -446,7 +451,7 @@ class JammingProtocol:
             # within the target window the final relaxation decides (a relaxed state there
             # may still creep; it has up to max_final_relaxation_time to settle, less if its
             # residual's decay shows it cannot: final_relaxation_is_hopeless)
-            while self._before_switch() or not self._within_target(reading):
+            while self._before_switch() or self._stage_pending or not self._within_target(reading):
                 reading = self._next_cycle(reading, fixed)
             result = self._finish()
             if result is not None:
