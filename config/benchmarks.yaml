@@ -73,6 +73,9 @@ rate:
 timestep_control:
   sizes: [512, 2048]
   seeds: {512: 16, 2048: 2}
+  # a fixed dt = 1.75e-4 at N = 512: the adaptive timestep's value near the target (1.7-1.8e-4
+  # in the logs), to tell whether it explains the adaptive arm's lower P (README)
+  also_fixed: {512: [1.75e-4]}
   fixed_timestep: 1.0e-4
   engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
 

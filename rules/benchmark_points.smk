@@ -52,13 +52,16 @@ def sweep_points():
         sweeps[f"timestep_control_N{n}"] = {
             "fixed": (control["engine"] | fixed, count, n),
             "adaptive": (control["engine"] | {"adaptive_timestep": True}, count, n),
+            # other fixed timesteps against the reference (e.g. the adaptive one's near jamming)
+            **{f"fixed_dt{dt:g}": (control["engine"] | fixed | {"timestep": dt}, count, n)
+               for dt in control.get("also_fixed", {}).get(n, [])},
         }
     return sweeps
 
 
 SWEEPS = sweep_points()
 SWEEP_X = {  # what each sweep's points stand for on a plot
-    **{sweep: [0, 1] for sweep in SWEEPS if sweep.startswith("timestep_control")},
+    **{sweep: list(range(len(SWEEPS[sweep]))) for sweep in SWEEPS if sweep.startswith("timestep_control")},
     **{sweep: list(range(len(SWEEPS[sweep]))) for sweep in SWEEPS if sweep.startswith("rate_N")},
     "timestep": sorted(BENCH["timestep"]["values"]),
     "timestep_unchecked": sorted(BENCH["timestep"]["unchecked_values"]),
