@@ -55,7 +55,7 @@ def main(snakemake) -> None:
     spectra = [read_spectrum_file(path) for path in snakemake.input.spectra]
     p = snakemake.params
     rows = widths(spectra, list(p.counts) + [len(spectra)], p.subsets, p.resamples,
-                  FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii, p.nu_k_max), p.confidence)
+                  FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii), p.confidence)
     unique = {row["samples"]: row for row in rows}  # the full set may repeat a count
     write_csv(list(unique.values()), COLUMNS, Path(snakemake.output[0]))
 

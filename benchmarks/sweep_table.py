@@ -257,7 +257,7 @@ def main(snakemake) -> None:
     records = load_records(snakemake.input.records)
     p = snakemake.params
     settings = {"low_k_shells": p.low_k_shells, "confidence": p.confidence,
-                "windows": FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii, p.nu_k_max)}
+                "windows": FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii)}
     rows = sweep_rows(records, list(p.points), list(p.x), settings, compare=p.compare)
     write_csv(rows, COLUMNS, Path(snakemake.output.table))
     if p.compare:

@@ -74,8 +74,8 @@ rule bench_sweep:
         points=lambda w: list(SWEEPS[w.sweep]),
         x=lambda w: SWEEP_X[w.sweep],
         low_k_shells=BENCH["low_k_shells"],
-        nu_shells=ANALYSIS["nu_shells"],
-        nu_k_max=ANALYSIS["nu_k_max"],
+        # the shells at the sweep's N (all its points share one), capped as the study's (nu_shells)
+        nu_shells=lambda w: nu_shells(next(iter(SWEEPS[w.sweep].values()))[2]),
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
         confidence=ANALYSIS["confidence"],
@@ -210,8 +210,7 @@ rule bench_samples:
         subsets=BENCH["samples"]["subsets"],
         resamples=BENCH["samples"]["resamples"],
         confidence=ANALYSIS["confidence"],
-        nu_shells=ANALYSIS["nu_shells"],
-        nu_k_max=ANALYSIS["nu_k_max"],
+        nu_shells=lambda w: nu_shells(w.size),  # capped at this N as the study's ensembles
         eta_window_fraction=ANALYSIS["eta_window_fraction"],
         radii=ANALYSIS["radii"],
     log:

@@ -83,7 +83,6 @@ def test_an_ensemble_of_few_samples_warns(tmp_path, capsys):
     (("--nu-shells", "0", "3"), "--nu-shells 0 3: need 1 <= first < second"),
     (("--eta-window-fraction", "-1", "0.2"), "--eta-window-fraction -1 0.2: need 0 < first < second <= 0.5"),
     (("--n-radii", "2"), "--n-radii 2: need at least 4"),
-    (("--nu-k-max", "-1"), "--nu-k-max -1: caps --nu-shells' last shell; needs --nu-shells and a k > 0"),
 ])
 def test_ensemble_arguments_are_refused_before_reading_a_spectrum(tmp_path, capsys, change, message):
     """Each bad value stops the command line with its argument named; the spectrum files do
@@ -108,25 +107,6 @@ def test_an_ensemble_of_one_spectrum_or_into_a_folder_is_refused(tmp_path, capsy
     with pytest.raises(SystemExit):
         main(["a.nc", "b.nc", "--out", str(tmp_path), *common])
     assert f"--out {tmp_path}: is a folder, not a file name" in capsys.readouterr().err
-
-
-def test_a_k_cap_fits_nu_over_the_shells_below_it(tmp_path, capsys):
-    """--nu-k-max (config analysis.nu_k_max) lowers --nu-shells' last shell at the
-    ensemble's own L, and the file records the shells fitted."""
-    import xarray as xr
-
-    paths = []
-    for i, ds in enumerate(spectra(3)):  # L = 16 (+-0.2 %): 2 pi 3 / 16 = 1.18, 4 would be 1.57
-        paths.append(tmp_path / f"s{i}.nc")
-        ds.to_netcdf(paths[-1])
-    common = ["--eta-window-fraction", "0.1", "0.25", "--n-radii", "16", "--confidence", "0.95", "--resamples", "20"]
-    assert main([*map(str, paths), "--out", str(tmp_path / "e.nc"), "--nu-shells", "1", "8", "--nu-k-max", "1.2",
-                 *common]) == 0
-    a = xr.open_dataset(tmp_path / "e.nc").attrs
-    assert list(a["nu_shells"]) == [1, 3] and a["nu_k_max"] == 1.2 and a["nu_points"] == 3
-    assert main([*map(str, paths), "--out", str(tmp_path / "f.nc"), "--nu-shells", "1", "8", "--nu-k-max", "0.5",
-                 *common]) != 0
-    assert "--nu-k-max 0.5 leaves shells 1..1" in capsys.readouterr().err and not (tmp_path / "f.nc").exists()
 
 
 def test_a_stale_spectrum_is_refused_naming_it(tmp_path, capsys):

@@ -1,7 +1,7 @@
 """Per-condition ensemble dataset: correlation matrices, V_P(R), exponents, transforms.
 
     python -m analysis.ensemble SPECTRUM.nc [SPECTRUM.nc ...] --out ENSEMBLE.nc \\
-        (--nu-shells LO HI [--nu-k-max K] | --nu-window K_LO K_HI) \\
+        (--nu-shells LO HI | --nu-window K_LO K_HI) \\
         (--eta-window-fraction F_LO F_HI | --eta-window R_LO R_HI) [--torque-window K_LO K_HI] \\
         (--radii R1 R2 ... | --n-radii N) --confidence C --resamples B [--packings P1.nc P2.nc ...]
 
@@ -61,7 +61,7 @@ from .fits import Exponent, bootstrap_exponent, expanded_tail, grid_model_expone
 from .spectrum_file import stale_spectra
 from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
-from .windows import capped_shells, radius_window, shell_window, variance_radii
+from .windows import radius_window, shell_window, variance_radii
 
 FEW_SAMPLES = 5  # below this a percentile bootstrap over samples says little
 MIN_RESAMPLES = 10  # config/schema.yaml analysis.resamples minimum
@@ -200,8 +200,6 @@ def argument_problems(args: argparse.Namespace) -> list[str]:
     if args.packings is not None and len(args.packings) != len(args.spectra):
         problems.append(f"--packings: {len(args.packings)} files for {len(args.spectra)} spectra (one per spectrum)")
     problems += increasing_range("--nu-shells", args.nu_shells, low=1, low_included=True)
-    if args.nu_k_max is not None and not (args.nu_shells and args.nu_k_max > 0):
-        problems.append(f"--nu-k-max {args.nu_k_max:g}: caps --nu-shells' last shell; needs --nu-shells and a k > 0")
     problems += increasing_range("--nu-window", args.nu_window)
     problems += increasing_range("--torque-window", args.torque_window)
     problems += increasing_range("--eta-window", args.eta_window)
@@ -224,9 +222,6 @@ def main(argv: list[str] | None = None) -> int:
     nu = parser.add_mutually_exclusive_group(required=True)
     nu.add_argument("--nu-shells", type=int, nargs=2, metavar=("LO", "HI"), help="first and last shell of the nu fit")
     nu.add_argument("--nu-window", type=float, nargs=2, metavar=("K_LO", "K_HI"), help="[1/length]")
-    parser.add_argument("--nu-k-max", type=float, default=None, metavar="K",
-                        help="[1/length] lower --nu-shells' last shell to the largest n with 2 pi n / L <= K "
-                             "(config analysis.nu_k_max)")
     eta = parser.add_mutually_exclusive_group(required=True)
     eta.add_argument("--eta-window-fraction", type=float, nargs=2, metavar=("F_LO", "F_HI"), help="R / L")
     eta.add_argument("--eta-window", type=float, nargs=2, metavar=("R_LO", "R_HI"), help="[length]")
@@ -247,20 +242,14 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError("stale spectra (delete them and run again): " + "; ".join(stale))
         spectra = [read_spectrum_file(path) for path in args.spectra]
         length = float(np.mean([ds.attrs["box_length"] for ds in spectra]))
-        shells = capped_shells(tuple(args.nu_shells), args.nu_k_max, length) if args.nu_shells else None
-        if shells is not None and shells[1] < shells[0] + 1:
-            raise ValueError(f"--nu-k-max {args.nu_k_max:g} leaves shells {shells[0]}..{shells[1]} at L = {length:.4g}: "
-                             "a slope needs 2")
-        nu_window = shell_window(shells, length) if shells else tuple(args.nu_window)
+        nu_window = shell_window(args.nu_shells, length) if args.nu_shells else tuple(args.nu_window)
         eta_window = radius_window(args.eta_window_fraction, length) if args.eta_window_fraction else tuple(args.eta_window)
         radii_values = np.array(args.radii) if args.radii else variance_radii(eta_window, length, args.n_radii)
         result = ensemble_dataset(spectra, nu_window, eta_window,
                                   tuple(args.torque_window) if args.torque_window else None,
                                   radii=radii_values, confidence=args.confidence, resamples=args.resamples)
-        if shells:
-            result.attrs["nu_shells"] = list(shells)  # as fitted (after the cap)
-        if args.nu_k_max is not None:
-            result.attrs["nu_k_max"] = args.nu_k_max
+        if args.nu_shells:
+            result.attrs["nu_shells"] = list(args.nu_shells)
         if args.eta_window_fraction:
             result.attrs["eta_window_fraction"] = list(args.eta_window_fraction)
         if len(spectra) < FEW_SAMPLES:

@@ -214,8 +214,7 @@ def _windows_line(ds: xr.Dataset) -> str:
     relative = "the other conditions' differ by their L alone" if a.get("nu_shells") is not None else \
         "windows given in absolute units: the other conditions share them"
     return (f"Fit windows of the frictional ensemble (N = {a.get('n_particles')}, L = {float(a['box_length']):.1f}; "
-            f"{relative}): ν over shells {nu_shells}"
-            + (f" (the last capped at k ≤ {float(a['nu_k_max']):g})" if a.get("nu_k_max") is not None else "") + " "
+            f"{relative}): ν over shells {nu_shells} "
             f"(k = {_window_text(a.get('nu_window'))}, {a.get('nu_points')} shells); α over "
             f"k = {_window_text(a.get('torque_alpha_window'))} ({a.get('torque_alpha_points')} shells); η and η_grid "
             f"over R/L = {eta_fraction} (R = {_window_text(a.get('eta_window'))}, {a.get('eta_points')} radii).")
