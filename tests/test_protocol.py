@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from analysis.packing_checks import accepted_stages, packing_problems
+from analysis.packing_checks import accepted_stages, packing_problems, stale_rollback_rows
 from cf_checks import assert_cf_units
 from engine.cell import PeriodicCell
 from engine.simulate import make_packing, parameters_from_args
@@ -190,6 +190,22 @@ def test_the_packing_checks_find_each_violation(made):
         b["trace_log_strain"].values[kept[-1]] = b["trace_log_strain"].values[kept[0]] - 0.1
 
     assert "the cell was expanded" in altered(expand)
+
+
+def test_stale_rollback_rows_finds_a_row_that_repeats_the_overshoot(made):
+    """The engine's own check (analysis.packing_checks.stale_rollback_rows): none in a packing
+    of today's engine; a rollback row holding the undone stage's relaxed state (what the
+    engine wrote before the monitor fix) is found."""
+    _, ds = made
+    assert stale_rollback_rows(ds) == []
+    rows = read_trace(ds)
+    rollbacks = [i for i, row in enumerate(rows) if row.kind == "rollback"]
+    if not rollbacks:
+        pytest.skip("this packing reached its target without a rollback")
+    stale = ds.copy(deep=True)
+    for name in ("trace_packing_fraction", "trace_contacts"):
+        stale[name].values[rollbacks[0]] = stale[name].values[rollbacks[0] - 1]
+    assert stale_rollback_rows(stale) == [rollbacks[0]]
 
 
 def test_friction_switch_restores_mu_below_the_target_then_compresses(made):

@@ -10,6 +10,12 @@ a result must pass (issue 11: every committed packing), from the file alone:
   undoes its compression and relaxation), the log strain never decreases, and every
   compression stage strains by > 0;
 * the run ended with its final relaxation (the trace's last row is ``final``).
+
+And one check of the engine that wrote the file (``stale_rollback_rows``): each rollback
+row of the trace records the restored state, i.e. the state its undone stage started
+from.  Engines before the monitor fix of 2026-12-15 recorded the overshoot state there
+(and took the first adaptive timestep after a rollback from it); the committed
+N = 1024 reference set predates that fix (README).
 """
 
 from __future__ import annotations
@@ -70,3 +76,20 @@ def packing_problems(ds: xr.Dataset) -> list[str]:
     if any(row.strain <= 0 for row in rows if row.kind == "compress"):
         problems.append("a compression stage with strain <= 0")
     return problems
+
+
+def stale_rollback_rows(ds: xr.Dataset) -> list[int]:
+    """Trace rows (indices) of kind ``rollback`` whose packing fraction and contacts are not
+    those of the state their undone stage started from (the row before that stage's
+    compression): the signature of an engine that read its monitors stale after the
+    rollback (``engine.lammps_system.read_monitor`` before the fix); [] for a current one."""
+    rows = read_trace(ds)
+    stale = []
+    for i, row in enumerate(rows):
+        if row.kind != "rollback":
+            continue
+        stage = max(j for j in range(i) if rows[j].kind == "compress")
+        start = rows[stage - 1]
+        if row.packing_fraction != start.packing_fraction or row.contacts != start.contacts:
+            stale.append(i)
+    return stale
