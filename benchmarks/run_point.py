@@ -21,7 +21,11 @@ With ``--packing``, the packing is not made again but read from a file a study a
 made with exactly these engine settings, N and seed (refused, naming the settings that
 differ, if it was not): the packings are deterministic, so a second run would only repeat
 it.  The record then says where it came from (``reused``); its cost is the packing's own
-(``packing_wall_seconds``, the file's count; ``cpu_seconds`` and ``peak_rss_mb`` null).
+(``packing_wall_seconds``, the file's count; ``cpu_seconds`` and ``peak_rss_mb`` null), and
+``reused_same_engine_code`` whether the file's ``engine_code_digest`` (engine.code_digest)
+is this checkout's (null where the file predates the digest): the settings are required to
+match, the code is reported, since an edit that changes no physics changes the digest too.
+Every record carries the packing's ``engine_code_digest``.
 
     python benchmarks/run_point.py --engine-json '{...}' --n 128 --seed 1 --n-max 16 \\
         --spectrum results/benchmarks/runs/.../seed1.spectrum.nc --out results/benchmarks/runs/.../seed1.json
@@ -40,6 +44,7 @@ import numpy as np
 
 from analysis.packing_checks import contact_components
 from analysis.spectrum_file import make_spectrum_file
+from engine.code_digest import engine_code_digest
 from engine.simulate import make_packing, parameters_from_args
 from formats.packing import engine_settings_differences, plain, read_packing
 from formats.tables import write_text
@@ -98,8 +103,12 @@ def run(engine_json: str, n: int, seed: int, n_max: int, tolerance: float, spect
         if packing.exists():
             ds = read_packing(packing)
             a = ds.attrs
+            record["engine_code_digest"] = a.get("engine_code_digest")  # None: made before the digest existed
             if reuse is not None:
                 record.update(wall_seconds=float(a["wall_seconds"]), cpu_seconds=None)
+                # the settings are checked (reusable_packing); the code is reported, not required
+                record["reused_same_engine_code"] = (None if "engine_code_digest" not in a
+                                                     else a["engine_code_digest"] == engine_code_digest())
             record.update(status="ok", md_steps=int(a["md_steps"]), cycles=int(a["compression_cycles"]),
                           packing_wall_seconds=float(a["wall_seconds"]),
                           packing_fraction=float(a["packing_fraction"]), pressure=float(a["pressure"]),

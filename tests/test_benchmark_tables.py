@@ -117,6 +117,29 @@ def test_a_reused_packing_gives_the_record_of_the_file(study_packing, tmp_path):
     assert record["wall_seconds"] == record["packing_wall_seconds"] == a["wall_seconds"]  # the file's own cost
     assert record["cpu_seconds"] is None and record["peak_rss_mb"] is None  # not this process's
     assert (tmp_path / "s.spectrum.nc").exists() and not (tmp_path / "ckpt").exists()
+    assert record["engine_code_digest"] == a["engine_code_digest"] and record["reused_same_engine_code"] is True
+
+
+def test_a_reused_packing_of_other_engine_code_is_reported(study_packing, tmp_path):
+    """The settings must match; the code is reported: another digest (an edited engine) gives
+    False, a file made before the digest existed gives null."""
+    import json
+
+    import netCDF4
+
+    path, settings = study_packing
+    for digest, expected in (("0123456789abcdef", False), (None, None)):
+        copy = tmp_path / f"{digest}.nc"
+        copy.write_bytes(path.read_bytes())
+        with netCDF4.Dataset(copy, "a") as handle:
+            if digest is None:
+                handle.delncattr("engine_code_digest")
+            else:
+                handle.setncattr("engine_code_digest", digest)
+        record = run_point().run(json.dumps(settings), 32, 3, 4, 1e-12, tmp_path / f"{digest}.spectrum.nc",
+                                 tmp_path / "ckpt", reuse=copy)
+        assert record["status"] == "ok" and record["reused_same_engine_code"] is expected
+        assert record["engine_code_digest"] == digest
 
 
 @pytest.mark.parametrize("change, named", [({"mu": 0.5}, "mu: 1.0 != 0.5"), ({"n": 64}, "n_particles: 32 != 64"),

@@ -10,6 +10,7 @@ import pytest
 from analysis.packing_checks import accepted_stages, packing_problems, stale_rollback_rows
 from cf_checks import assert_cf_units
 from engine.cell import PeriodicCell
+from engine.code_digest import engine_code_digest
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
 from formats.packing import read_packing, read_structure, read_trace
@@ -28,7 +29,8 @@ TRACE_COLUMNS = ["cycle", "kind", "strain", "log_strain", "packing_fraction", "p
 REQUIRED_ATTRIBUTES = [
     "box_length_x", "box_length_y", "mu", "model", "protocol", "seed", "kn", "kt", "gamma_n", "gamma_t",
     "timestep", "target_pressure", "pressure", "packing_fraction", "max_force_residual",
-    "max_torque_residual", "lammps_version", "software_version", "jamming_packing_fraction", "max_relaxed_pressure",
+    "max_torque_residual", "lammps_version", "software_version", "engine_code_digest", "jamming_packing_fraction",
+    "max_relaxed_pressure",
     "Conventions", "title", "source", "history", "references", "unit_system", "sign_conventions",
 ]
 
@@ -60,6 +62,7 @@ def test_file_has_the_documented_layout(made):
     for column in TRACE_COLUMNS:
         assert ds[f"trace_{column}"].dims == ("stage",), column
         assert ds[f"trace_{column}"].attrs["long_name"], column
+    assert ds.attrs["engine_code_digest"] == engine_code_digest()  # made by this checkout's engine code
     for name in REQUIRED_ATTRIBUTES:
         assert name in ds.attrs, name
     assert ds.sizes["particle"] == N

@@ -17,6 +17,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from engine.code_digest import engine_code_digest
+
 ROOT = Path(__file__).resolve().parents[1]
 WORKFLOW_FILES = ("Snakefile", "rules", "scripts", "config", "docs", "profiles", "envs", "benchmarks")
 OUTPUTS = [
@@ -352,7 +354,9 @@ def test_ci_study_end_to_end(project):
     assert claims.count("| **") >= 12 and "The paper's anomaly" in claims
     assert "12 of 12 packings pass." in claims  # analysis.packing_checks, on every packing
     with open(project / "results" / "summary" / "packings.csv") as handle:
-        assert {row["checks"] for row in csv.DictReader(handle)} == {"ok"}
+        rows = list(csv.DictReader(handle))
+    assert {row["checks"] for row in rows} == {"ok"}
+    assert {row["engine_code"] for row in rows} == {engine_code_digest()}  # one engine made them all: this one
     # nothing to do a second time
     again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
     assert "Nothing to be done" in again.stdout + again.stderr

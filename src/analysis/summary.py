@@ -35,7 +35,8 @@ from .verdicts import (
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "rolling", "n_particles", "seed", "pressure", "packing_fraction",
                    "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
                    "n_contacts", "z", "z_no_rattlers", "rattler_fraction", "sliding_fraction", "compression_cycles",
-                   "md_steps", "wall_seconds", "checks", "spectrum"]  # checks: analysis.packing_checks ("ok" or the problems)
+                   "md_steps", "wall_seconds", "engine_code", "checks", "spectrum"]
+# checks: analysis.packing_checks ("ok" or the problems); engine_code: the file's engine_code_digest
 STATISTICS = [("jamming_packing_fraction", "φ_J (first jammed state kept)"), ("packing_fraction", "φ at the target"),
               ("z", "z (all disks)"), ("z_no_rattlers", "z without rattlers"), ("rattler_fraction", "rattlers"),
               ("sliding_fraction", "sliding contacts")]
@@ -69,7 +70,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
-                     "spectrum": spectrum,
+                     "spectrum": spectrum, "engine_code": attrs.get("engine_code_digest", "not recorded"),
                      **{name: attrs.get(name) for name in ("jamming_packing_fraction", "switch_packing_fraction",
                                                           "compression_cycles", "md_steps", "wall_seconds")}})
     write_csv(rows, PACKING_COLUMNS, out)
