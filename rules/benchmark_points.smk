@@ -60,6 +60,22 @@ def sweep_points():
 
 
 SWEEPS = sweep_points()
+def equivalence_sweeps():
+    """The sweeps whose points are tested for equivalence against declared margins (rule
+    bench_equivalence); the margins are checked here, before any packing runs."""
+    settings = BENCH["timestep_control"].get("equivalence")
+    if not settings:
+        return []
+    sys.path.insert(0, os.path.join(workflow.basedir, "benchmarks"))
+    from equivalence_table import margin_problems
+
+    problems = margin_problems(settings.get("margins", {}))
+    if problems:
+        raise ValueError(f"{config['benchmarks_config']}: " + "; ".join(problems))
+    return [sweep for sweep in SWEEPS if sweep.startswith("timestep_control")]
+
+
+EQUIVALENCE_SWEEPS = equivalence_sweeps()
 SWEEP_X = {  # what each sweep's points stand for on a plot
     **{sweep: list(range(len(SWEEPS[sweep]))) for sweep in SWEEPS if sweep.startswith("timestep_control")},
     **{sweep: list(range(len(SWEEPS[sweep]))) for sweep in SWEEPS if sweep.startswith("rate_N")},

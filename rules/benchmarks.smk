@@ -88,6 +88,33 @@ rule bench_sweep:
         "../benchmarks/sweep_table.py"
 
 
+rule bench_equivalence:
+    """A sweep's points against each other, against margins declared in config/benchmarks.yaml
+    (timestep_control.equivalence): equivalent, different or inconclusive (TOST)."""
+    input:
+        records=lambda w: sweep_records(w.sweep),
+        code="benchmarks/equivalence_table.py",
+    output:
+        f"{BENCH_DIR}/equivalence_{{sweep}}.csv",
+    wildcard_constraints:
+        sweep="|".join(EQUIVALENCE_SWEEPS) or "(?!)",
+    params:
+        points=lambda w: list(SWEEPS[w.sweep]),
+        margins=BENCH["timestep_control"].get("equivalence", {}).get("margins", {}),
+        alpha=BENCH["timestep_control"].get("equivalence", {}).get("alpha", 0.05),
+        low_k_shells=BENCH["low_k_shells"],
+        nu_shells=lambda w: nu_shells(next(iter(SWEEPS[w.sweep].values()))[2]),
+        eta_window_fraction=ANALYSIS["eta_window_fraction"],
+        radii=ANALYSIS["radii"],
+        confidence=ANALYSIS["confidence"],
+    log:
+        f"{BENCH_DIR}/logs/sweeps/equivalence_{{sweep}}.log",
+    conda:
+        STUDY_ENV
+    script:
+        "../benchmarks/equivalence_table.py"
+
+
 rule bench_paper_scale_packing:
     """One packing at the paper's scale (N = 16000) on MPI ranks, resumable from its checkpoint."""
     output:
@@ -251,6 +278,7 @@ rule benchmarks:
     """Every benchmark, and results/benchmarks/summary.md gathering their tables."""
     input:
         sweeps=expand(f"{BENCH_DIR}/{{sweep}}.csv", sweep=SWEEPS),
+        equivalence=expand(f"{BENCH_DIR}/equivalence_{{sweep}}.csv", sweep=EQUIVALENCE_SWEEPS),
         fast_path=rules.bench_fast_path.output.table,
         coverage=rules.bench_interval_coverage.output,
         paper_scale=rules.bench_paper_scale.output,

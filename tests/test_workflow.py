@@ -401,7 +401,8 @@ def test_tiny_benchmark_target_end_to_end(project):
     tables = {path.stem: read_table(path) for path in bench.glob("*.csv")}
     assert set(tables) == {"timestep", "timestep_unchecked", "schedule", "tolerance", "spectrum_fast_path",
                            "throughput_1rank", "throughput_2ranks", "large_n", "samples_N64", "study_rules", "extreme",
-                           "timestep_control_N32", "paper_scale", "rate", "rate_N64", "interval_coverage"}
+                           "timestep_control_N32", "equivalence_timestep_control_N32", "paper_scale", "rate", "rate_N64",
+                           "interval_coverage"}
     # the N = 64 rate point is the ci study's frictional_A schedule: read from its packings, not run again
     for seed in (1, 2):
         record = json.loads((bench / "runs" / "rate_N64" / "ci_study" / f"seed{seed}.json").read_text())
@@ -434,6 +435,22 @@ def test_tiny_benchmark_target_end_to_end(project):
     assert int(rules["figures"]["jobs"]) == 11 and int(rules["tables"]["jobs"]) == 4
     summary = (bench / "summary.md").read_text()
     assert "## Timestep" in summary and "gran/hertz/history" in summary
+    # adaptive against fixed, seed-paired and as ensembles, each with a verdict against its margin
+    equivalence = tables["equivalence_timestep_control_N32"]
+    assert {(row["point"], row["against"]) for row in equivalence} == {("adaptive", "fixed")}
+    assert {row["quantity"] for row in equivalence} == {"phi_J", "phi", "z", "P", "low_k_power", "C11_low_k"}
+    assert {row["verdict"] for row in equivalence} <= {"equivalent", "different", "inconclusive"}
+    assert "equivalence_timestep_control_N32.csv" in summary
+
+
+def test_bad_equivalence_margins_are_refused_before_any_job(project, tmp_path):
+    bad = project / "config" / "benchmarks_bad_margins.yaml"
+    text = (project / "config" / "benchmarks_ci.yaml").read_text()
+    bad.write_text(text.replace("low_k_power: 0.25", "low_k_powr: 0.25"))
+    result = snakemake(project, "-n", "benchmarks", "--configfile", "config/ci.yaml", "--config",
+                       "benchmarks_config=config/benchmarks_bad_margins.yaml", check=False)
+    assert result.returncode != 0
+    assert "unknown quantity 'low_k_powr'" in result.stdout + result.stderr
 
 
 def read_table(path: Path) -> list[dict]:

@@ -1,0 +1,139 @@
+"""Equivalence of two points of a benchmark sweep, against margins declared before the run.
+
+"No difference detected" is not "the same": a point reproduces another when the
+confidence interval of their difference lies inside a margin of what would matter, the
+two one-sided tests (TOST) at level ``alpha`` each side, i.e. the (1 - 2 alpha) interval
+inside (-margin, +margin).  For every pair of a sweep's points (each later point against
+each earlier one; the first is the sweep's reference) and every quantity with a margin
+(config/benchmarks.yaml ``timestep_control.equivalence``):
+
+* seed-paired quantities (the same start state): phi_J, phi and z at the target, P, and
+  each packing's low-k power A |sigma_1(k)|^2 over the lowest shells, relative
+  (``low_k_power``: the mean of the seeds' ratios minus 1); mean and standard error over the
+  pairs, Student t intervals with n - 1 degrees of freedom;
+* the ensembles' low-k C_ring_11, relative (``C11_low_k``): two independent ensembles'
+  ratio minus 1, its standard error propagated from theirs, normal intervals.
+
+Verdicts: ``equivalent`` (the 1 - 2 alpha interval inside the margin), ``different`` (not
+equivalent, and the 1 - alpha interval excludes 0), ``inconclusive`` (neither: more pairs
+needed; ``pairs_needed`` estimates how many would put a zero-mean difference of this
+scatter inside the margin).  Run by rules/benchmarks.smk (``snakemake`` object).
+"""
+
+import math
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+from sweep_table import ensemble_numbers, load_records, mean_se, sample_low_k_power  # beside this script
+
+from analysis.windows import FitWindows
+from formats.tables import write_csv
+
+COLUMNS = ["point", "against", "quantity", "kind", "pairs", "difference", "se", "tost_low", "tost_high",
+           "two_sided_low", "two_sided_high", "margin", "verdict", "pairs_needed"]
+PAIRED = {"jamming_packing_fraction": "phi_J", "packing_fraction": "phi", "coordination": "z", "pressure": "P",
+          "low_k_power": "low_k_power"}
+
+
+def margin_problems(margins: dict) -> list[str]:
+    """What is wrong with config ``timestep_control.equivalence.margins`` ([] if nothing):
+    checked when the workflow's DAG is built, before any packing runs."""
+    known = [*PAIRED.values(), "C11_low_k"]
+    problems = [f"timestep_control.equivalence.margins: unknown quantity {name!r} (known: {', '.join(known)})"
+                for name in margins if name not in known]
+    problems += [f"timestep_control.equivalence.margins.{name} = {value!r} must be a number > 0"
+                 for name, value in margins.items() if not (isinstance(value, (int, float)) and value > 0)]
+    return problems
+
+
+def verdict(difference: float, se: float, margin: float, quantile_tost: float, quantile_two: float) -> str:
+    """equivalent, different or inconclusive (module docstring)."""
+    if not (np.isfinite(difference) and np.isfinite(se)):
+        return "inconclusive"
+    if abs(difference) + quantile_tost * se < margin:
+        return "equivalent"
+    if abs(difference) > quantile_two * se:
+        return "different"
+    return "inconclusive"
+
+
+def pairs_needed(se: float, pairs: int, margin: float, alpha: float) -> int:
+    """Pairs at which a zero-mean difference of this scatter (se sqrt(pairs)) would have its
+    1 - 2 alpha interval inside the margin (normal quantile: a lower bound for small n)."""
+    spread = se * math.sqrt(pairs)
+    return math.ceil((stats.norm.ppf(1 - alpha) * spread / margin) ** 2) if margin > 0 else 0
+
+
+def row(point: str, against: str, quantity: str, kind: str, pairs: int, difference: float, se: float,
+        margin: float, alpha: float, dof: float | None) -> dict:
+    """One comparison: intervals from Student t (``dof``) or normal (``dof`` None)."""
+    dist = stats.t(dof) if dof else stats.norm
+    q_tost, q_two = float(dist.ppf(1 - alpha)), float(dist.ppf(1 - alpha / 2))
+    return {"point": point, "against": against, "quantity": quantity, "kind": kind, "pairs": pairs,
+            "difference": difference, "se": se, "tost_low": difference - q_tost * se,
+            "tost_high": difference + q_tost * se, "two_sided_low": difference - q_two * se,
+            "two_sided_high": difference + q_two * se, "margin": margin,
+            "verdict": verdict(difference, se, margin, q_tost, q_two),
+            "pairs_needed": pairs_needed(se, pairs, margin, alpha) if np.isfinite(se) else None}
+
+
+def paired_rows(point: str, against: str, mine: dict, theirs: dict, margins: dict, alpha: float) -> list[dict]:
+    """Seed-paired comparisons of two points' records (``{seed: record}``)."""
+    seeds = sorted(set(mine) & set(theirs))
+    rows = []
+    for key, quantity in PAIRED.items():
+        if quantity not in margins or len(seeds) < 2:
+            continue
+        if key == "low_k_power":
+            differences = [mine[s][key] / theirs[s][key] - 1 for s in seeds]
+        else:
+            differences = [mine[s][key] - theirs[s][key] for s in seeds]
+        mean, se = mean_se(differences)
+        rows.append(row(point, against, quantity, "paired", len(seeds), mean, se, margins[quantity], alpha,
+                        len(seeds) - 1))
+    return rows
+
+
+def ensemble_row(point: str, against: str, mine: dict, theirs: dict, margin: float, alpha: float) -> dict:
+    """The two ensembles' low-k C_ring_11, relative (independent ensembles)."""
+    ratio = mine["C11_low_k"] / theirs["C11_low_k"]
+    se = ratio * math.hypot(mine["C11_low_k_se"] / mine["C11_low_k"], theirs["C11_low_k_se"] / theirs["C11_low_k"])
+    return row(point, against, "C11_low_k", "ensembles", min(mine["samples"], theirs["samples"]), ratio - 1, se,
+               margin, alpha, None)
+
+
+def equivalence_rows(records: list[dict], points: list[str], settings: dict, margins: dict, alpha: float) -> list[dict]:
+    """Every later point against every earlier one (module docstring)."""
+    problems = margin_problems(margins)
+    if problems:
+        raise ValueError("; ".join(problems))
+    by_point, ensembles = {}, {}
+    for point in points:
+        ok = [r for r in records if r["folder"].name == point and r["status"] == "ok"]
+        for r in ok:
+            r["low_k_power"] = sample_low_k_power(r, settings["low_k_shells"])
+        by_point[point] = {r["seed"]: r for r in ok}
+        ensembles[point] = ensemble_numbers(ok, settings["low_k_shells"], settings["windows"], settings["confidence"])
+        ensembles[point]["samples"] = len(ok)
+    rows = []
+    for i, point in enumerate(points):
+        for against in points[:i]:
+            rows += paired_rows(point, against, by_point[point], by_point[against], margins, alpha)
+            if "C11_low_k" in margins and "C11_low_k" in ensembles[point] and "C11_low_k" in ensembles[against]:
+                rows.append(ensemble_row(point, against, ensembles[point], ensembles[against],
+                                         margins["C11_low_k"], alpha))
+    return rows
+
+
+def main(snakemake) -> None:
+    p = snakemake.params
+    settings = {"low_k_shells": p.low_k_shells, "confidence": p.confidence,
+                "windows": FitWindows(tuple(p.nu_shells), tuple(p.eta_window_fraction), p.radii)}
+    rows = equivalence_rows(load_records(snakemake.input.records), list(p.points), settings, dict(p.margins),
+                            float(p.alpha))
+    write_csv(rows, COLUMNS, Path(snakemake.output[0]))
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821
