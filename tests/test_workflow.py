@@ -81,6 +81,27 @@ def test_the_k_cap_gives_every_condition_of_one_n_the_same_shells(project):
     assert shells == {1024: {(1, 4)}, 2048: {(1, 6)}}
 
 
+def test_the_committed_reference_packings_are_not_made_again(project):
+    """results/reference/packings as committed: a dry run of config/reference.yaml lists a
+    packing job for each packing not yet committed and for none of the others (issue 11:
+    once the run is complete, none), so redrawing the reference never reruns a simulation."""
+    committed = sorted((ROOT / "results" / "reference" / "packings").glob("*/N*/seed*.nc"))
+    study = yaml.safe_load((project / "config" / "reference.yaml").read_text())
+    planned = sum(len(c.get("sizes", study["sizes"])) * c.get("samples", study["samples"])
+                  for c in study["conditions"])
+    reference = project / "results" / "reference"
+    reference.mkdir(parents=True)
+    (reference / "packings").symlink_to(ROOT / "results" / "reference" / "packings")
+    try:
+        result = snakemake(project, "-n", "--configfile", "config/reference.yaml")
+    finally:
+        shutil.rmtree(reference)  # the link only, not the committed files
+        if not any((project / "results").iterdir()):  # later tests check that a refused run leaves no results/
+            (project / "results").rmdir()
+    jobs = re.search(r"^packing +(\d+)$", result.stdout, re.MULTILINE)
+    assert (int(jobs.group(1)) if jobs else 0) == planned - len(committed), result.stdout[-2000:]
+
+
 def test_a_spectrum_without_its_packing_stops_the_workflow(project):
     """A packing removed to be made again, its spectrum left: refused before any job, the
     file named (Snakemake itself would keep the spectrum and never remake the packing)."""
