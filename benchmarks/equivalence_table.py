@@ -1,4 +1,4 @@
-"""Equivalence of two points of a benchmark sweep, against margins declared before the run.
+"""Equivalence of two points of a benchmark sweep, against margins declared in its config.
 
 "No difference detected" is not "the same": a point reproduces another when the
 confidence interval of their difference lies inside a margin of what would matter, the
@@ -7,17 +7,26 @@ inside (-margin, +margin).  For every pair of a sweep's points (each later point
 each earlier one; the first is the sweep's reference) and every quantity with a margin
 (config/benchmarks.yaml ``timestep_control.equivalence``):
 
-* seed-paired quantities (the same start state): phi_J, phi and z at the target, P, and
-  each packing's low-k power A |sigma_1(k)|^2 over the lowest shells, relative
-  (``low_k_power``: the mean of the seeds' ratios minus 1); mean and standard error over the
-  pairs, Student t intervals with n - 1 degrees of freedom;
-* the ensembles' low-k C_ring_11, relative (``C11_low_k``): two independent ensembles'
-  ratio minus 1, its standard error propagated from theirs, normal intervals.
+* seed-paired quantities (the same start state): phi_J, phi and z at the target and P
+  (differences), and each packing's low-k power A |sigma_1(k)|^2 over the lowest shells
+  (``low_k_power``: the mean log ratio of the pairs, margin ln(1 + m): a factor 1 + m
+  either way).  The log, not the mean of the ratios minus 1: a packing's low-k power
+  averages few modes (CV ~0.4 at N = 512), and for two nearly independent arms
+  E[X/Y] - 1 ~ CV^2 > 0 even when X and Y have one distribution, a bias as large as the
+  margin; E[ln X - ln Y] = 0 then.  Mean and standard error over the pairs, Student t
+  intervals with n - 1 degrees of freedom;
+* the ensembles' low-k C_ring_11 (``C11_low_k``): the log of the two independent
+  ensembles' ratio, its standard error from theirs (delta method), normal intervals;
+  margin ln(1 + m).
 
-Verdicts: ``equivalent`` (the 1 - 2 alpha interval inside the margin), ``different`` (not
-equivalent, and the 1 - alpha interval excludes 0), ``inconclusive`` (neither: more pairs
-needed; ``pairs_needed`` estimates how many would put a zero-mean difference of this
-scatter inside the margin).  Run by rules/benchmarks.smk (``snakemake`` object).
+Verdicts: ``equivalent`` (the 1 - 2 alpha interval inside the margin), ``beyond margin``
+(that interval wholly outside it: the difference exceeds the margin), ``inconclusive``
+(neither).  ``zero_excluded``: whether the 1 - alpha interval excludes 0 (a difference is
+detected, within the margin or not).  ``pairs_needed``: the pairs at which a true
+difference of 0 with this scatter would be found equivalent with 80 % power,
+((z_{1-alpha} + z_{0.9}) s / margin)^2.  Each row is one test: a sweep's table holds many,
+so one "beyond margin" or "zero excluded" among them is to be read against their number.
+Run by rules/benchmarks.smk (``snakemake`` object).
 """
 
 import math
@@ -31,9 +40,12 @@ from analysis.windows import FitWindows
 from formats.tables import write_csv
 
 COLUMNS = ["point", "against", "quantity", "kind", "pairs", "difference", "se", "tost_low", "tost_high",
-           "two_sided_low", "two_sided_high", "margin", "verdict", "pairs_needed"]
+           "two_sided_low", "two_sided_high", "margin", "verdict", "zero_excluded", "pairs_needed"]
 PAIRED = {"jamming_packing_fraction": "phi_J", "packing_fraction": "phi", "coordination": "z", "pressure": "P",
           "low_k_power": "low_k_power"}
+LOGARITHMIC = ("low_k_power", "C11_low_k")  # compared as log ratios; their margins are relative
+MIN_SEEDS = 3  # fewer pairs cannot make a Student t interval worth a verdict
+POWER = 0.8  # of pairs_needed
 
 
 def margin_problems(margins: dict) -> list[str]:
@@ -47,34 +59,42 @@ def margin_problems(margins: dict) -> list[str]:
     return problems
 
 
-def verdict(difference: float, se: float, margin: float, quantile_tost: float, quantile_two: float) -> str:
-    """equivalent, different or inconclusive (module docstring)."""
+def margin_on_test_scale(quantity: str, margin: float) -> float:
+    """The margin on the scale of the test: ln(1 + m) for a relative quantity."""
+    return math.log1p(margin) if quantity in LOGARITHMIC else margin
+
+
+def verdict(difference: float, se: float, margin: float, quantile_tost: float) -> str:
+    """equivalent, beyond margin or inconclusive (module docstring)."""
     if not (np.isfinite(difference) and np.isfinite(se)):
         return "inconclusive"
     if abs(difference) + quantile_tost * se < margin:
         return "equivalent"
-    if abs(difference) > quantile_two * se:
-        return "different"
+    if abs(difference) - quantile_tost * se > margin:
+        return "beyond margin"
     return "inconclusive"
 
 
-def pairs_needed(se: float, pairs: int, margin: float, alpha: float) -> int:
-    """Pairs at which a zero-mean difference of this scatter (se sqrt(pairs)) would have its
-    1 - 2 alpha interval inside the margin (normal quantile: a lower bound for small n)."""
+def pairs_needed(se: float, pairs: int, margin: float, alpha: float, power: float = POWER) -> int:
+    """Pairs at which a true difference of 0 with this scatter (se sqrt(pairs)) is found
+    equivalent with probability ``power`` (normal approximation)."""
     spread = se * math.sqrt(pairs)
-    return math.ceil((stats.norm.ppf(1 - alpha) * spread / margin) ** 2) if margin > 0 else 0
+    z = stats.norm.ppf(1 - alpha) + stats.norm.ppf(1 - (1 - power) / 2)
+    return math.ceil((z * spread / margin) ** 2)
 
 
 def row(point: str, against: str, quantity: str, kind: str, pairs: int, difference: float, se: float,
         margin: float, alpha: float, dof: float | None) -> dict:
-    """One comparison: intervals from Student t (``dof``) or normal (``dof`` None)."""
+    """One comparison on the test's scale (``margin`` already there): intervals from
+    Student t (``dof``) or normal (``dof`` None)."""
     dist = stats.t(dof) if dof else stats.norm
     q_tost, q_two = float(dist.ppf(1 - alpha)), float(dist.ppf(1 - alpha / 2))
     return {"point": point, "against": against, "quantity": quantity, "kind": kind, "pairs": pairs,
             "difference": difference, "se": se, "tost_low": difference - q_tost * se,
             "tost_high": difference + q_tost * se, "two_sided_low": difference - q_two * se,
             "two_sided_high": difference + q_two * se, "margin": margin,
-            "verdict": verdict(difference, se, margin, q_tost, q_two),
+            "verdict": verdict(difference, se, margin, q_tost),
+            "zero_excluded": bool(np.isfinite(se) and abs(difference) > q_two * se),
             "pairs_needed": pairs_needed(se, pairs, margin, alpha) if np.isfinite(se) else None}
 
 
@@ -83,24 +103,24 @@ def paired_rows(point: str, against: str, mine: dict, theirs: dict, margins: dic
     seeds = sorted(set(mine) & set(theirs))
     rows = []
     for key, quantity in PAIRED.items():
-        if quantity not in margins or len(seeds) < 2:
+        if quantity not in margins or len(seeds) < MIN_SEEDS:
             continue
-        if key == "low_k_power":
-            differences = [mine[s][key] / theirs[s][key] - 1 for s in seeds]
+        if quantity in LOGARITHMIC:
+            differences = [math.log(mine[s][key] / theirs[s][key]) for s in seeds]
         else:
             differences = [mine[s][key] - theirs[s][key] for s in seeds]
         mean, se = mean_se(differences)
-        rows.append(row(point, against, quantity, "paired", len(seeds), mean, se, margins[quantity], alpha,
-                        len(seeds) - 1))
+        rows.append(row(point, against, quantity, "paired", len(seeds), mean, se,
+                        margin_on_test_scale(quantity, margins[quantity]), alpha, len(seeds) - 1))
     return rows
 
 
 def ensemble_row(point: str, against: str, mine: dict, theirs: dict, margin: float, alpha: float) -> dict:
-    """The two ensembles' low-k C_ring_11, relative (independent ensembles)."""
-    ratio = mine["C11_low_k"] / theirs["C11_low_k"]
-    se = ratio * math.hypot(mine["C11_low_k_se"] / mine["C11_low_k"], theirs["C11_low_k_se"] / theirs["C11_low_k"])
-    return row(point, against, "C11_low_k", "ensembles", min(mine["samples"], theirs["samples"]), ratio - 1, se,
-               margin, alpha, None)
+    """The two ensembles' low-k C_ring_11 as a log ratio (independent ensembles)."""
+    log_ratio = math.log(mine["C11_low_k"] / theirs["C11_low_k"])
+    se = math.hypot(mine["C11_low_k_se"] / mine["C11_low_k"], theirs["C11_low_k_se"] / theirs["C11_low_k"])
+    return row(point, against, "C11_low_k", "ensembles", min(mine["samples"], theirs["samples"]), log_ratio, se,
+               margin_on_test_scale("C11_low_k", margin), alpha, None)
 
 
 def equivalence_rows(records: list[dict], points: list[str], settings: dict, margins: dict, alpha: float) -> list[dict]:

@@ -20,9 +20,10 @@ For each point (the first is the reference):
   start), phi, P and z are compared seed by seed (``pairing`` = "paired": mean and
   standard error of the differences, which removes the sample-to-sample scatter they
   share), and so is each packing's own low-k power A |sigma_1(k)|^2 over the lowest
-  shells (``rel_d_C11_paired``: mean and standard error of the seeds' relative
-  differences); otherwise, and always for the ensembles' C_ring_11, as independent
-  ensembles (sqrt(se^2 + se_ref^2), conservative).
+  shells (``rel_d_C11_paired``: the geometric mean of the seeds' ratios minus 1, its
+  standard error by the delta method; not the mean of the ratios, which two arms of one
+  distribution bias upwards by ~CV^2, ~+0.2 at N = 512); otherwise, and always for the
+  ensembles' C_ring_11, as independent ensembles (sqrt(se^2 + se_ref^2), conservative).
 
 Failed runs (a refused timestep, a blown-up run) are listed with the engine's message.
 Run by rules/benchmarks.smk (``snakemake`` object); the functions work on plain paths.
@@ -151,8 +152,11 @@ def add_errors(rows: list[dict]) -> None:
                 row[f"d_{column}"] = row[column] - ref[column]
                 row[f"d_{column}_se"] = float(np.hypot(row[f"{column}_se"], ref[f"{column}_se"]))
         if paired:
-            row["rel_d_C11_paired"], row["rel_d_C11_paired_se"] = mean_se(
-                [row["by_seed"][s]["low_k_power"] / ref["by_seed"][s]["low_k_power"] - 1 for s in ref["by_seed"]])
+            # the geometric mean of the seeds' ratios: the mean of the ratios is biased upwards
+            # by ~CV^2 for nearly independent arms (benchmarks/equivalence_table.py)
+            log_mean, log_se = mean_se([np.log(row["by_seed"][s]["low_k_power"] / ref["by_seed"][s]["low_k_power"])
+                                        for s in ref["by_seed"]])
+            row["rel_d_C11_paired"], row["rel_d_C11_paired_se"] = np.expm1(log_mean), np.exp(log_mean) * log_se
         if "C11_low_k" in row and "C11_low_k" in ref:
             row["rel_d_C11"] = row["C11_low_k"] / ref["C11_low_k"] - 1
             row["rel_d_C11_se"] = float(np.hypot(row["C11_low_k_se"] / ref["C11_low_k"],

@@ -78,23 +78,27 @@ timestep_control:
   also_fixed: {512: [1.75e-4]}
   fixed_timestep: 1.0e-4
   engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
-  # Equivalence (benchmarks/equivalence_table.py -> equivalence_timestep_control_N{n}.csv):
-  # each point against each earlier one, two one-sided tests at alpha each side (the
-  # 1 - 2 alpha interval of the difference inside +-margin).  Margins declared on 2026-12-18,
-  # while the three arms at N = 512 ran again and before any comparison of them was made
-  # (knowing the scatter of the earlier run, README); each is what would matter to the
-  # paper's quantities (reference N = 1024: phi_J 0.793 at mu = 1 against 0.841 at mu = 0,
-  # z 2.75 against 3.92):
+  # Equivalence (benchmarks/equivalence_table.py -> equivalence_timestep_control_N{n}.csv,
+  # sizes with >= 3 seeds): each point against each earlier one, two one-sided tests at
+  # alpha each side (the 1 - 2 alpha interval of the difference inside +-margin).  Margins
+  # declared on 2026-12-18 while the three arms at N = 512 ran again, before any comparison
+  # of them was made, but with the earlier run's estimates known (README: P -0.16 +- 0.06,
+  # low-k power +0.15 +- 0.12, a mean of ratios since found biased).  Reasons, with the
+  # reference at N = 1024 (phi_J 0.793 at mu = 1 against 0.841 at mu = 0, z 2.75 against 3.92):
   equivalence:
     alpha: 0.05
     margins:
-      phi_J: 0.004        # a tenth of friction's shift of phi_J, half the phi step of one stage near jamming
+      phi_J: 0.004        # a tenth of friction's shift of phi_J, the contrast the study draws
+                          # (models A and B differ by less: 0.001)
       phi: 0.004          # the same, at the target
-      z: 0.1              # under a tenth of friction's shift of z
-      P: 0.25             # half the target window's half-width (P = 10 +- 5 %), which the protocol takes as the target
-      low_k_power: 0.25   # relative: 25 % of the low-k amplitude moves nu by at most ln 1.25 / ln 4 = 0.16
-                          # over shells 1-4, ~half the reference's nu interval at N = 1024 (+-0.27)
-      C11_low_k: 0.25     # relative, the ensembles' low-k C_ring_11: the same reason
+      z: 0.1              # under a tenth of friction's shift of z (A and B: 0.01)
+      P: 0.25             # half the target window's half-width: P is the protocol's stopping
+                          # criterion, held in 10 +- 5 %, so this tests the landing, not the physics
+      low_k_power: 0.25   # a factor 1.25 either way (tested as a log ratio) on shells 1-2; with
+                          # shells 3-4 unchanged that moves nu by ~0.18 over shells 1-4, comparable to
+                          # model B's distance from nu = 0 at N = 1024 (0.25 [0.08, 0.41]): equivalence
+                          # here would not protect that claim, and 16 pairs have little power for it
+      C11_low_k: 0.25     # the ensembles' low-k C_ring_11, the same factor and reason
 
 # One packing at the paper's scale with the fastest faithful settings: config/engine.yaml
 # alone (the paper's rate and stage strain from its dilute phi = 0.30, adaptive

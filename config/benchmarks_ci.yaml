@@ -12,7 +12,7 @@ timestep:
 schedule:
   default: {engine: {}}
   rate_5e-1_adaptive: {engine: {strain_rate: 0.5, stage_strain: 0.02}}
-timestep_control: {sizes: [32], seeds: 2, fixed_timestep: 1.0e-4, engine: {},
+timestep_control: {sizes: [32], seeds: 3, fixed_timestep: 1.0e-4, engine: {},
                    equivalence: {alpha: 0.05, margins: {phi_J: 0.004, phi: 0.004, z: 0.1, P: 0.25,
                                                         low_k_power: 0.25, C11_low_k: 0.25}}}
 # ci_study is the ci study's frictional_A schedule: at N = 64 its records are read from the

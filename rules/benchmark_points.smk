@@ -67,12 +67,14 @@ def equivalence_sweeps():
     if not settings:
         return []
     sys.path.insert(0, os.path.join(workflow.basedir, "benchmarks"))
-    from equivalence_table import margin_problems
+    from equivalence_table import MIN_SEEDS, margin_problems
 
     problems = margin_problems(settings.get("margins", {}))
     if problems:
         raise ValueError(f"{config['benchmarks_config']}: " + "; ".join(problems))
-    return [sweep for sweep in SWEEPS if sweep.startswith("timestep_control")]
+    # a size with too few seeds for a verdict (N = 2048: the cost side by side) has no table
+    return [sweep for sweep in SWEEPS if sweep.startswith("timestep_control")
+            and min(seeds for _, seeds, _ in SWEEPS[sweep].values()) >= MIN_SEEDS]
 
 
 EQUIVALENCE_SWEEPS = equivalence_sweeps()

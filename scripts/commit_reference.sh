@@ -21,13 +21,20 @@ while true; do
     point_dir=${record#"$runs"/}
     point_dir=$(dirname "$point_dir")     # {sweep}/{point}
     mkdir -p "$copies/$point_dir"
-    cp -n "$record" "${record%.json}.spectrum.nc" "$copies/$point_dir/" 2>/dev/null || true
+    for file in "$record" "${record%.json}.spectrum.nc"; do
+      # a record made again (e.g. after an engine fix) replaces its committed copy
+      cmp -s "$file" "$copies/$point_dir/$(basename "$file")" || cp "$file" "$copies/$point_dir/" || true
+    done
   done
   git add -- "$pattern" "$copies" 2>/dev/null || true
   if ! git diff --cached --quiet -- results/reference; then
     count=$(git diff --cached --name-only -- results/reference | wc -l)
-    git commit -q -m "Reference study: ${count} finished file(s)" -- results/reference
-    echo "$(date -u +%FT%TZ) committed ${count} file(s)"
+    # a commit made by hand at the same moment holds the index lock: try again next round
+    if git commit -q -m "Reference study: ${count} finished file(s)" -- results/reference; then
+      echo "$(date -u +%FT%TZ) committed ${count} file(s)"
+    else
+      echo "$(date -u +%FT%TZ) commit failed (index busy?); next round"
+    fi
   fi
   [ "$interval" = once ] && break
   sleep "$interval"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -13,6 +14,7 @@ import numpy as np
 
 from engine.cell import PeriodicCell
 from engine.checkpoint import Checkpoint
+from engine.code_digest import engine_code_digest
 from engine.lammps_system import (
     center_cell,
     read_forces,
@@ -96,6 +98,11 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
     first.send_signal(signal.SIGKILL)
     first.wait()
     assert (ckpt / "protocol.json").exists() and not out.exists()
+    # as if the checkpoint had been written by other engine code: the file will name both
+    saved = json.loads((ckpt / "protocol.json").read_text())
+    assert saved["progress"]["code_digests"] == [engine_code_digest()]
+    saved["progress"]["code_digests"] = ["0123456789abcdef"]
+    (ckpt / "protocol.json").write_text(json.dumps(saved))
 
     second = subprocess.run(command, capture_output=True, text=True, timeout=300, env=os.environ)
     assert second.returncode == 0, second.stderr
@@ -104,6 +111,7 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
     ds = read_packing(out)
     assert ds.attrs["max_force_residual"] <= 1e-8
     assert abs(ds.attrs["pressure"] / ds.attrs["target_pressure"] - 1) <= 0.05
+    assert ds.attrs["engine_code_digest"] == f"0123456789abcdef+{engine_code_digest()}"
 
     # the same run without interruption gives the same packing, bit for bit: a resumed
     # run restarts from the checkpoint of a finished cycle, and every cycle starts its

@@ -60,10 +60,18 @@ def test_commit_then_restore_round_trip(tmp_path):
     assert (runs / "timestep_control_N512/adaptive/seed1.json").read_text() == "record timestep_control_N512/adaptive"
     assert (runs / "rate_N2048/paper/seed1.spectrum.nc").read_text() == "spectrum rate_N2048/paper"
 
+    # a record made again replaces its committed copy at the next pass
+    write(runs / "rate/x3/seed1.json", "record x3, made again")
+    subprocess.run(["bash", "scripts/commit_reference.sh", "once"], cwd=repo, check=True, capture_output=True)
+    assert git(repo, "show", f"HEAD:{kept}/rate/x3/seed1.json") == "record x3, made again"
+
 
 def test_restore_keeps_records_already_there(tmp_path):
     repo = make_repo(tmp_path)
     write(repo / "results/reference/benchmark_runs/rate/x3/seed1.json", "committed")
     write(repo / "results/benchmarks/runs/rate/x3/seed1.json", "newer, local")
-    subprocess.run(["bash", "scripts/restore_benchmark_runs.sh"], cwd=repo, check=True, capture_output=True)
+    write(repo / "results/reference/benchmark_runs/rate/x3/seed2.json", "committed too")
+    out = subprocess.run(["bash", "scripts/restore_benchmark_runs.sh"], cwd=repo, check=True, capture_output=True,
+                         text=True).stdout
     assert (repo / "results/benchmarks/runs/rate/x3/seed1.json").read_text() == "newer, local"
+    assert "restored 1 record(s)" in out  # the one that was missing

@@ -436,7 +436,7 @@ def test_tiny_benchmark_target_end_to_end(project):
     assert int(paper["n_particles"]) == 64 and int(paper["ranks"]) == 2 and float(paper["wall_s"]) > 0
     assert float(paper["max_force_residual"]) <= 1e-8 and float(paper["phi_J"]) > 0.5
     fixed, adaptive = tables["timestep_control_N32"]
-    assert int(adaptive["ok"]) == int(adaptive["runs"]) == 2 and fixed["pairing"] == "paired"
+    assert int(adaptive["ok"]) == int(adaptive["runs"]) == 3 and fixed["pairing"] == "paired"
     assert "phi_J" in adaptive and float(adaptive["phi_J"]) > 0
     # each seed's low-k power against its own seed of the reference: the reference is 0 exactly
     assert float(fixed["rel_d_C11_paired"]) == 0.0 and math.isfinite(float(adaptive["rel_d_C11_paired"]))

@@ -88,8 +88,11 @@ def stale_rollback_rows(ds: xr.Dataset) -> list[int]:
     for i, row in enumerate(rows):
         if row.kind != "rollback":
             continue
-        stage = max(j for j in range(i) if rows[j].kind == "compress")
-        start = rows[stage - 1]
+        stages = [j for j in range(i) if rows[j].kind == "compress"]
+        if not stages or stages[-1] == 0:  # nothing undone, or the start state (no row): not checkable
+            continue
+        start = rows[stages[-1] - 1]
+        # exact: the restored state is the same state, read by the same computes
         if row.packing_fraction != start.packing_fraction or row.contacts != start.contacts:
             stale.append(i)
     return stale

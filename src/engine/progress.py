@@ -36,6 +36,9 @@ class Progress:
     trace: list = field(default_factory=list)  # StageRecord rows as dicts
     # StructureSnapshot fields as dicts (positions flattened), one per fraction reached
     structure: list = field(default_factory=list)
+    # engine.code_digest of each process that worked on the run, in order (a resume by other
+    # code adds its own; "not recorded" for a part done before the digest existed)
+    code_digests: list = field(default_factory=list)
 
 
 def time_guide(log_strain: float, packing_fraction: float, elapsed: float) -> str:
@@ -64,7 +67,7 @@ def packing_result(static, progress: Progress, lammps_version: str, input_deck: 
         max_relaxed_pressure=float(progress.max_relaxed_pressure),
         switch_packing_fraction=(float(progress.switch_packing_fraction)
                                  if progress.switch_packing_fraction is not None else float("nan")),
-        input_deck=input_deck,
+        input_deck=input_deck, code_digests=list(progress.code_digests),
         structure=[StructureSnapshot(**(row | {"box": tuple(row["box"]),
                                                "positions": np.asarray(row["positions"]).reshape(-1, 2)}))
                    for row in progress.structure],

@@ -44,6 +44,7 @@ import numpy as np
 
 from . import lammps_system as system
 from .checkpoint import Checkpoint, run_fingerprint
+from .code_digest import engine_code_digest
 from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
@@ -157,6 +158,7 @@ class JammingProtocol:
         self._stage_pending = False
         self._disk_area = 0.0
         self._radii: tuple[float, ...] = (params.radius_small, params.radius_large)
+        self._code_digest = engine_code_digest()  # the code this process runs, read at its start
 
     # ----- set-up -------------------------------------------------------------------
     def _set_damping(self, damping: float) -> None:
@@ -170,6 +172,7 @@ class JammingProtocol:
         self.progress.mu_now = 0.0 if p.protocol == "friction_switch" else p.mu
         self.progress.timestep = p.timestep
         self.progress.strain_cap = p.stage_strain
+        self.progress.code_digests = [self._code_digest]
         system.start_input_deck(self.lmp)
         system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
         system.define_monitors(self.lmp, p.global_damping, p.spin_damping(p.global_damping))
@@ -182,6 +185,10 @@ class JammingProtocol:
 
     def _resume(self, saved: dict) -> None:
         self.progress = Progress(**saved)
+        digests = self.progress.code_digests or ["not recorded"]  # a checkpoint from before the digest
+        if digests[-1] != self._code_digest:
+            digests.append(self._code_digest)  # resumed by other code: the file will say so
+        self.progress.code_digests = digests
         p = self.params
         system.start_input_deck(self.lmp)
         system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),

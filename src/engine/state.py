@@ -138,3 +138,4 @@ class PackingResult:
     switch_packing_fraction: float = float("nan")  # friction_switch: phi where mu was restored
     input_deck: str = ""  # the LAMMPS commands that defined the system (lammps_system.input_deck)
     structure: list[StructureSnapshot] = field(default_factory=list)  # along the compression
+    code_digests: list[str] = field(default_factory=list)  # engine code of the processes that made it (progress)

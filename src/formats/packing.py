@@ -14,7 +14,6 @@ import numpy as np
 import xarray as xr
 
 from engine import __version__
-from engine.code_digest import engine_code_digest
 from engine.params import EngineParameters
 from engine.state import PackingResult, StageRecord, StructureSnapshot
 
@@ -81,7 +80,9 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "wall_seconds": float(result.wall_seconds),
         "lammps_version": result.lammps_version,
         "software_version": __version__,
-        "engine_code_digest": engine_code_digest(),  # which engine code made it (engine.code_digest)
+        # which engine code made it (engine.code_digest), read when the run started; "A+B" if
+        # a checkpoint of code A was resumed by code B
+        "engine_code_digest": "+".join(result.code_digests) or "not recorded",
         "lammps_input": result.input_deck,
         "sign_conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
     }
