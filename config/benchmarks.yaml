@@ -65,17 +65,20 @@ rate:
 # The adaptive timestep against a fixed dt = 1e-4 on the paper's protocol (its rate and
 # stage strain, adaptive relaxations, from phi = 0.45), at sizes where the low-k shells
 # say something, same seeds: cost, phi_J, phi, z, P and low-k C_ring_11 side by side.
-# Seeds per size: 16 at N = 512 (the test in distribution: the first 8 left phi_J lower by
-# 2.2 standard errors of the paired difference, so 8 more to tell a bias from chance;
-# ~7 min a seed for both arms on one core); 2 at N = 2048, the cost side by side only (a
+# Seeds per size: at N = 512 the test in distribution (first 8, then 16 to tell a phi_J
+# bias from chance, now 48 for the low-k C_ring_11; ~6 min a seed for both arms on one
+# core); 2 at N = 2048, the cost side by side only (a
 # fixed-dt packing there is ~3e7 MD steps, ~1.2 h on one core: 8 would take ~10 h of this
 # machine beside the reference study).
 timestep_control:
   sizes: [512, 2048]
-  seeds: {512: 16, 2048: 2}
+  # 48 at N = 512 since 2026-12-18: 16 pairs left the low-k C_ring_11 inconclusive, ~45 would
+  # find a true zero difference equivalent with 80 % power (equivalence table, README)
+  seeds: {512: 48, 2048: 2}
   # a fixed dt = 1.75e-4 at N = 512: the adaptive timestep's value near the target (1.7-1.8e-4
   # in the logs), to tell whether it explains the adaptive arm's lower P (README)
   also_fixed: {512: [1.75e-4]}
+  also_fixed_seeds: 16   # the diagnostic arm: its 16 answered its question (README)
   fixed_timestep: 1.0e-4
   engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
   # Equivalence (benchmarks/equivalence_table.py -> equivalence_timestep_control_N{n}.csv,

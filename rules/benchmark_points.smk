@@ -53,8 +53,8 @@ def sweep_points():
             "fixed": (control["engine"] | fixed, count, n),
             "adaptive": (control["engine"] | {"adaptive_timestep": True}, count, n),
             # other fixed timesteps against the reference (e.g. the adaptive one's near jamming)
-            **{f"fixed_dt{dt:g}": (control["engine"] | fixed | {"timestep": dt}, count, n)
-               for dt in control.get("also_fixed", {}).get(n, [])},
+            **{f"fixed_dt{dt:g}": (control["engine"] | fixed | {"timestep": dt}, min(count, control.get(
+                "also_fixed_seeds", count)), n) for dt in control.get("also_fixed", {}).get(n, [])},
         }
     return sweeps
 
