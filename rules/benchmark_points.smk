@@ -60,16 +60,18 @@ def sweep_points():
 
 
 SWEEPS = sweep_points()
+EQUIVALENCE = BENCH["timestep_control"].get("equivalence") or {}  # margins and alpha (bench_equivalence)
+
+
 def equivalence_sweeps():
     """The sweeps whose points are tested for equivalence against declared margins (rule
     bench_equivalence); the margins are checked here, before any packing runs."""
-    settings = BENCH["timestep_control"].get("equivalence")
-    if not settings:
+    if not EQUIVALENCE:
         return []
     sys.path.insert(0, os.path.join(workflow.basedir, "benchmarks"))
     from equivalence_table import MIN_SEEDS, margin_problems
 
-    problems = margin_problems(settings.get("margins", {}))
+    problems = margin_problems(EQUIVALENCE.get("margins", {}))
     if problems:
         raise ValueError(f"{config['benchmarks_config']}: " + "; ".join(problems))
     # a size with too few seeds for a verdict (N = 2048: the cost side by side) has no table

@@ -90,7 +90,7 @@ rule bench_sweep:
 
 rule bench_equivalence:
     """A sweep's points against each other, against margins declared in config/benchmarks.yaml
-    (timestep_control.equivalence): equivalent, different or inconclusive (TOST)."""
+    (timestep_control.equivalence): equivalent, beyond margin or inconclusive (TOST)."""
     input:
         records=lambda w: sweep_records(w.sweep),
         code="benchmarks/equivalence_table.py",
@@ -100,8 +100,8 @@ rule bench_equivalence:
         sweep="|".join(EQUIVALENCE_SWEEPS) or "(?!)",
     params:
         points=lambda w: list(SWEEPS[w.sweep]),
-        margins=BENCH["timestep_control"].get("equivalence", {}).get("margins", {}),
-        alpha=BENCH["timestep_control"].get("equivalence", {}).get("alpha", 0.05),
+        margins=EQUIVALENCE.get("margins", {}),
+        alpha=EQUIVALENCE.get("alpha", 0.05),
         low_k_shells=BENCH["low_k_shells"],
         nu_shells=lambda w: nu_shells(next(iter(SWEEPS[w.sweep].values()))[2]),
         eta_window_fraction=ANALYSIS["eta_window_fraction"],

@@ -460,11 +460,11 @@ def test_tiny_benchmark_target_end_to_end(project):
     equivalence = tables["equivalence_timestep_control_N32"]
     assert {(row["point"], row["against"]) for row in equivalence} == {("adaptive", "fixed")}
     assert {row["quantity"] for row in equivalence} == {"phi_J", "phi", "z", "P", "low_k_power", "C11_low_k"}
-    assert {row["verdict"] for row in equivalence} <= {"equivalent", "different", "inconclusive"}
+    assert {row["verdict"] for row in equivalence} <= {"equivalent", "beyond margin", "inconclusive"}
     assert "equivalence_timestep_control_N32.csv" in summary
 
 
-def test_bad_equivalence_margins_are_refused_before_any_job(project, tmp_path):
+def test_bad_equivalence_margins_are_refused_before_any_job(project):
     bad = project / "config" / "benchmarks_bad_margins.yaml"
     text = (project / "config" / "benchmarks_ci.yaml").read_text()
     bad.write_text(text.replace("low_k_power: 0.25", "low_k_powr: 0.25"))

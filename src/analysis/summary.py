@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from engine.code_digest import UNRECORDED
 from formats.ensemble import read_ensemble
 from formats.netcdf import read_attributes
 from formats.packing import read_packing
@@ -70,7 +71,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
-                     "spectrum": spectrum, "engine_code": attrs.get("engine_code_digest", "not recorded"),
+                     "spectrum": spectrum, "engine_code": attrs.get("engine_code_digest", UNRECORDED),
                      **{name: attrs.get(name) for name in ("jamming_packing_fraction", "switch_packing_fraction",
                                                           "compression_cycles", "md_steps", "wall_seconds")}})
     write_csv(rows, PACKING_COLUMNS, out)

@@ -44,7 +44,7 @@ import numpy as np
 
 from . import lammps_system as system
 from .checkpoint import Checkpoint, run_fingerprint
-from .code_digest import engine_code_digest
+from .code_digest import UNRECORDED, engine_code_digest
 from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
@@ -185,7 +185,7 @@ class JammingProtocol:
 
     def _resume(self, saved: dict) -> None:
         self.progress = Progress(**saved)
-        digests = self.progress.code_digests or ["not recorded"]  # a checkpoint from before the digest
+        digests = self.progress.code_digests or [UNRECORDED]  # a checkpoint from before the digest
         if digests[-1] != self._code_digest:
             digests.append(self._code_digest)  # resumed by other code: the file will say so
         self.progress.code_digests = digests

@@ -14,6 +14,7 @@ import numpy as np
 import xarray as xr
 
 from engine import __version__
+from engine.code_digest import UNRECORDED
 from engine.params import EngineParameters
 from engine.state import PackingResult, StageRecord, StructureSnapshot
 
@@ -82,7 +83,7 @@ def packing_dataset(result: PackingResult, params: EngineParameters, seed: int) 
         "software_version": __version__,
         # which engine code made it (engine.code_digest), read when the run started; "A+B" if
         # a checkpoint of code A was resumed by code B
-        "engine_code_digest": "+".join(result.code_digests) or "not recorded",
+        "engine_code_digest": "+".join(result.code_digests) or UNRECORDED,
         "lammps_input": result.input_deck,
         "sign_conventions": "r_ij = r_i - r_j; n_ij = r_ij/|r_ij|; t_ij = n_ij rotated by +pi/2; F_ij: force of j on i",
     }
