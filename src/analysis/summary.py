@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from engine.code_digest import UNRECORDED
+from engine.state import UNRECORDED
 from formats.ensemble import read_ensemble
 from formats.netcdf import read_attributes
 from formats.packing import read_packing

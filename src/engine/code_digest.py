@@ -16,7 +16,6 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
 CODE_SUFFIXES = (".py", ".cpp", ".h")
-UNRECORDED = "not recorded"  # the digest of a packing, or a part of its run, made before digests existed
 
 
 def code_files(package: Path = PACKAGE) -> list[Path]:

@@ -44,12 +44,12 @@ import numpy as np
 
 from . import lammps_system as system
 from .checkpoint import Checkpoint, run_fingerprint
-from .code_digest import UNRECORDED, engine_code_digest
+from .code_digest import engine_code_digest
 from .final_state import measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
 from .progress import Progress, packing_result, time_guide
-from .state import DiskState, PackingResult, Snapshot, StageRecord
+from .state import UNRECORDED, DiskState, PackingResult, Snapshot, StageRecord
 from .timestep import adaptive_timestep, approach_speed, max_squeeze_time
 
 

@@ -14,6 +14,10 @@ import numpy as np
 from .contact_law import Contacts
 from .plugin_abi import MAXCONTACT
 
+# the code digest (engine.code_digest) of a packing, or a part of its run, made before
+# digests existed; here, in the plain data, because formats and analysis read it too
+UNRECORDED = "not recorded"
+
 
 @dataclass(frozen=True)
 class StabilityChecks:

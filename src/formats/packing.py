@@ -14,9 +14,8 @@ import numpy as np
 import xarray as xr
 
 from engine import __version__
-from engine.code_digest import UNRECORDED
 from engine.params import EngineParameters
-from engine.state import PackingResult, StageRecord, StructureSnapshot
+from engine.state import UNRECORDED, PackingResult, StageRecord, StructureSnapshot
 
 from .layout import check_layout
 from .netcdf import netcdf_global_attributes, read_netcdf
