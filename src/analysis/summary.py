@@ -309,10 +309,31 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     write_text(lines, out)
 
 
+def workflow_commit(checkout: Path, listed: int = 5) -> str:
+    """"workflow commit <sha>", with the uncommitted changes to the checkout holding
+    ``checkout`` named (up to ``listed`` paths).  The study's outputs under results/ are not
+    changes to the workflow: a run writes them, and the committed reference study's are
+    untracked until committed, so they do not count."""
+    import subprocess
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", *args], capture_output=True, text=True, check=True,
+                              cwd=checkout).stdout
+
+    try:
+        commit = git("rev-parse", "HEAD").strip()
+        changed = [line[3:] for line in git("status", "--porcelain", "--", ":/", ":(top,exclude)results").splitlines()]
+    except (OSError, subprocess.CalledProcessError):
+        return "workflow commit: unknown (not a git checkout)"
+    if not changed:
+        return f"workflow commit {commit}"
+    more = f", and {len(changed) - listed} more" if len(changed) > listed else ""
+    return f"workflow commit {commit}, with uncommitted changes to {', '.join(changed[:listed])}{more}"
+
+
 def provenance_markdown(config: dict, out: Path) -> None:
     """Software versions, the workflow's git commit and the run's configuration."""
     import platform
-    import subprocess
     from importlib.metadata import PackageNotFoundError, version
 
     import yaml
@@ -324,13 +345,6 @@ def provenance_markdown(config: dict, out: Path) -> None:
             lines.append(f"- {package} {version(package)}")
         except PackageNotFoundError:
             lines.append(f"- {package}: not installed")
-    try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
-                                cwd=Path(__file__).resolve().parent).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain"], capture_output=True, text=True,
-                               cwd=Path(__file__).resolve().parent).stdout.strip()
-        lines.append(f"- workflow commit {commit}{' (with uncommitted changes)' if dirty else ''}")
-    except (OSError, subprocess.CalledProcessError):
-        lines.append("- workflow commit: unknown (not a git checkout)")
+    lines.append(f"- {workflow_commit(Path(__file__).resolve().parent)}")
     lines += ["", "## Configuration", "", "```yaml", yaml.safe_dump(dict(config), sort_keys=False).rstrip(), "```"]
     write_text(lines, out)
