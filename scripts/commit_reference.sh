@@ -3,8 +3,9 @@
 # commit its finished packing files every INTERVAL seconds (default 600), so that a lost
 # work tree loses only the packings in flight; and copies of the long benchmark sweeps'
 # finished records (results/benchmarks/runs/{rate,rate_N*,timestep_control_N*}/ ->
-# results/reference/benchmark_runs/, restored by scripts/restore_benchmark_runs.sh), when
-# those benchmarks run beside it.  Packing files are written under a hidden temporary name
+# results/reference/benchmark_runs/, restored by scripts/restore_benchmark_runs.sh), and the
+# N = 16000 timing's table (paper_scale.csv, kept as a record, not restored), when those
+# benchmarks run beside it.  Packing files are written under a hidden temporary name
 # and renamed when complete, so only finished ones match seed*.nc; a record is written
 # after its spectrum, so a record present means both are complete.
 #     nohup scripts/commit_reference.sh 600 > reference_commits.log 2>&1 &
@@ -26,6 +27,12 @@ while true; do
       cmp -s "$file" "$copies/$point_dir/$(basename "$file")" || cp "$file" "$copies/$point_dir/" || true
     done
   done
+  # the N = 16000 timing (issue 9): its table is the record (the packing is not kept)
+  if [ -e results/benchmarks/paper_scale.csv ]; then
+    mkdir -p "$copies"
+    cmp -s results/benchmarks/paper_scale.csv "$copies/paper_scale.csv" \
+      || cp results/benchmarks/paper_scale.csv "$copies/" || true
+  fi
   git add -- "$pattern" "$copies" 2>/dev/null || true
   if ! git diff --cached --quiet -- results/reference; then
     count=$(git diff --cached --name-only -- results/reference | wc -l)

@@ -42,6 +42,7 @@ def test_commit_then_restore_round_trip(tmp_path):
         write(runs / sweep / "seed1.json", f"record {sweep}")
     write(runs / "timestep/dt1.0e-04/seed1.json", "a short sweep: not kept")
     write(runs / "rate/x10/seed2.spectrum.nc", "spectrum without its record: in flight")
+    write(repo / "results/benchmarks/paper_scale.csv", "wall_s\n2301\n")
 
     subprocess.run(["bash", "scripts/commit_reference.sh", "once"], cwd=repo, check=True, capture_output=True)
     committed = set(git(repo, "ls-files", "results").split())
@@ -50,13 +51,15 @@ def test_commit_then_restore_round_trip(tmp_path):
         "results/reference/packings/frictional_A/N64/seed1.nc",
         *(f"{kept}/{sweep}/seed1.{ext}" for sweep in ("rate/x3", "rate_N2048/paper", "timestep_control_N512/adaptive")
           for ext in ("json", "spectrum.nc")),
+        f"{kept}/paper_scale.csv",
     }
     assert git(repo, "status", "--porcelain", "--", "results/reference/benchmark_runs") == ""
 
     shutil.rmtree(repo / "results/benchmarks")  # a fresh clone
     out = subprocess.run(["bash", "scripts/restore_benchmark_runs.sh"], cwd=repo, check=True,
                          capture_output=True, text=True).stdout
-    assert "restored 3 record(s)" in out
+    assert "restored 3 record(s)" in out  # the timing table is a record, not a sweep's point
+    assert not (repo / "results/benchmarks/paper_scale.csv").exists()
     assert (runs / "timestep_control_N512/adaptive/seed1.json").read_text() == "record timestep_control_N512/adaptive"
     assert (runs / "rate_N2048/paper/seed1.spectrum.nc").read_text() == "spectrum rate_N2048/paper"
 
