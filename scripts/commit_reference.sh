@@ -16,22 +16,24 @@ interval="${1:-600}"
 pattern=':(glob)results/reference/packings/*/N*/seed*.nc'
 runs=results/benchmarks/runs
 copies=results/reference/benchmark_runs
+# copy FILE into folder DIR unless the same bytes are there: a record made again (e.g. after
+# an engine fix) replaces its committed copy
+keep_copy() {
+  mkdir -p "$2"
+  cmp -s "$1" "$2/$(basename "$1")" || cp "$1" "$2/" || true
+}
 while true; do
   for record in "$runs"/rate/*/seed*.json "$runs"/rate_N*/*/seed*.json "$runs"/timestep_control_N*/*/seed*.json; do
     [ -e "$record" ] || continue
     point_dir=${record#"$runs"/}
     point_dir=$(dirname "$point_dir")     # {sweep}/{point}
-    mkdir -p "$copies/$point_dir"
     for file in "$record" "${record%.json}.spectrum.nc"; do
-      # a record made again (e.g. after an engine fix) replaces its committed copy
-      cmp -s "$file" "$copies/$point_dir/$(basename "$file")" || cp "$file" "$copies/$point_dir/" || true
+      keep_copy "$file" "$copies/$point_dir"
     done
   done
   # the N = 16000 timing (issue 9): its table is the record (the packing is not kept)
   if [ -e results/benchmarks/paper_scale.csv ]; then
-    mkdir -p "$copies"
-    cmp -s results/benchmarks/paper_scale.csv "$copies/paper_scale.csv" \
-      || cp results/benchmarks/paper_scale.csv "$copies/" || true
+    keep_copy results/benchmarks/paper_scale.csv "$copies"
   fi
   git add -- "$pattern" "$copies" 2>/dev/null || true
   if ! git diff --cached --quiet -- results/reference; then
