@@ -123,3 +123,29 @@ def test_every_figure_module_has_the_uniform_parts_and_draws_data_without_files(
                                          "target_pressure": 10.0}, columns)})
     assert len(fig.axes) == 2 and fig.axes[0].get_lines()
     plt.close(fig)
+
+
+def test_a_log_axis_labels_the_decades_alone_where_the_data_span_many():
+    """figures.common.log_axis: 1, 2, 5 x 10^n over a short range (a decade or less may hold
+    no power of ten to label), powers of ten alone over seven decades (the torque spectrum
+    of Fig. 5b), where 1-2-5 labels would overlap."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from analysis.figures.common import log_axes
+
+    def labelled_ticks(y):
+        fig, ax = plt.subplots()
+        ax.plot([0.1, 8.0], y)
+        log_axes(ax)
+        low, high = ax.get_ylim()
+        ticks = [t for t in ax.yaxis.get_major_locator()() if low <= t <= high]
+        plt.close(fig)
+        return np.array(ticks)
+
+    short = labelled_ticks([20.0, 90.0])
+    assert np.allclose(short, [20.0, 50.0])
+    wide = labelled_ticks([1e-7, 2.0])
+    assert len(wide) >= 7 and np.allclose(np.log10(wide), np.round(np.log10(wide)))

@@ -26,9 +26,16 @@ LABELS = [r"$\sigma_1$", r"$\sigma_2$", r"$\sigma_3$", r"$\sigma_4$"]
 STRESS = "force/length"
 
 
+LABEL_125_DECADES = 2.5  # up to this many decades of data, ticks at 1, 2, 5 x 10^n; beyond, decades only
+
+
 def log_axis(axis) -> None:
-    """Ticks labelled at 1, 2, 5 x 10^n (a short log range has no decade to label)."""
-    axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    """Ticks labelled at 1, 2, 5 x 10^n where the data span a short log range (which may
+    hold no decade to label), at the decades alone where they span more than
+    LABEL_125_DECADES (so that the labels do not overlap).  Call it after plotting."""
+    low, high = axis.get_data_interval()
+    wide = low > 0 and np.isfinite(high) and np.log10(high / low) > LABEL_125_DECADES
+    axis.set_major_locator(LogLocator(base=10, subs=(1.0,) if wide else (1.0, 2.0, 5.0)))
     axis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
     axis.set_minor_formatter(NullFormatter())
 
