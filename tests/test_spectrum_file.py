@@ -113,3 +113,27 @@ def test_results_are_written_atomically_with_the_umask_permissions(tmp_path):
         assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o644, name
     assert stat.S_IMODE((tmp_path / "private.md").stat().st_mode) == 0o600
     assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".")) == []
+
+
+def test_a_figure_redrawn_from_the_same_data_is_the_same_file(tmp_path):
+    """formats.tables.save_figure: no creation date in the PDF, so redrawing the committed
+    reference figures from the same ensembles leaves them unchanged, byte for byte."""
+    import time
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from formats.tables import save_figure
+
+    def draw(stem):
+        fig = plt.figure()
+        fig.add_subplot().plot([1, 2, 3], [2, 1, 3])
+        save_figure(fig, tmp_path / stem)
+
+    draw("first")
+    time.sleep(1.1)  # a creation date is written to the second
+    draw("second")
+    for ext in ("pdf", "png"):
+        assert (tmp_path / f"first.{ext}").read_bytes() == (tmp_path / f"second.{ext}").read_bytes(), ext

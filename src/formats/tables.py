@@ -37,12 +37,14 @@ def write_text(lines: list[str], out: Path) -> None:
 
 
 def save_figure(fig, stem: Path, formats: tuple[str, ...] = ("pdf", "png"), dpi: int = 200) -> None:
-    """``stem``.pdf and ``stem``.png from a matplotlib figure, which is then closed."""
+    """``stem``.pdf and ``stem``.png from a matplotlib figure, which is then closed.  The
+    PDF carries no creation date, so a figure redrawn from the same data is the same file
+    (a committed figure changes only where its content does)."""
     import matplotlib.pyplot as plt
 
     stem = Path(stem)
     for ext in formats:
         tmp = _temporary_beside(stem, suffix=f".{ext}")
-        fig.savefig(tmp, dpi=dpi, format=ext)
+        fig.savefig(tmp, dpi=dpi, format=ext, metadata={"CreationDate": None} if ext == "pdf" else None)
         os.replace(tmp, stem.with_suffix(f".{ext}"))
     plt.close(fig)
