@@ -208,6 +208,16 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
     return lines
 
 
+def _shells_k_text(ds: xr.Dataset, window: str) -> str:
+    """The shells a fit window holds, by the mean k of the first and last (the fit's
+    abscissae, 1/length), and their number; the window attribute itself is the shells'
+    bin edges, |n| from n_first - 1/2 to n_last + 1/2."""
+    k = ds["shell_k"].values
+    lo, hi = ds.attrs[window]
+    used = k[(k >= lo) & (k <= hi)]
+    return f"shell-mean k = {used.min():.3g}-{used.max():.3g}, {used.size} shells"
+
+
 def _windows_line(ds: xr.Dataset) -> str:
     """The fit windows of an ensemble, relative and absolute, with their points."""
     a = ds.attrs
@@ -217,8 +227,8 @@ def _windows_line(ds: xr.Dataset) -> str:
         "windows given in absolute units: the other conditions share them"
     return (f"Fit windows of the frictional ensemble (N = {a.get('n_particles')}, L = {float(a['box_length']):.1f}; "
             f"{relative}): ν over shells {nu_shells} "
-            f"(k = {_window_text(a.get('nu_window'))}, {a.get('nu_points')} shells); α over "
-            f"k = {_window_text(a.get('torque_alpha_window'))} ({a.get('torque_alpha_points')} shells); η and η_grid "
+            f"({_shells_k_text(ds, 'nu_window')}); α over "
+            f"{_shells_k_text(ds, 'torque_alpha_window')}; η and η_grid "
             f"over R/L = {eta_fraction} (R = {_window_text(a.get('eta_window'))}, {a.get('eta_points')} radii).")
 
 
@@ -250,7 +260,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                                                                    "switch")), shells, confidence,
                               paired_nu_block_difference(by_role["switch"], frictional, confidence, resamples))
     counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED)}
-    anomaly = verdicts[0].verdict
+    excess, size_a, size_b = verdicts[0].verdict, verdicts[2].verdict, verdicts[3].verdict  # paper_verdicts' order
     sizes = sorted({int(ds.attrs["n_particles"]) for ds in by_role.values()})
     samples = sorted({int(ds.attrs["n_samples"]) for ds in by_role.values()})
     pct = f"{100 * confidence:.0f}%"
@@ -259,7 +269,9 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         "",
         f"At N = {', '.join(map(str, sizes))} with {', '.join(map(str, samples))} samples per condition: "
         f"{counts[SUPPORTED]} supported, {counts[CONTRADICTED]} contradicted, {counts[UNDECIDED]} undecided. "
-        f"The paper's anomaly (ν > 0 for μ = 1, model A) is **{anomaly}** here.",
+        f"The paper's anomaly, C̊₁₁ ~ k^-ν with ν ≈ 1 for μ = 1, is **{size_a}** for model A and "
+        f"**{size_b}** for model B here; a long-wavelength excess of any size (ν > 0, model A) is "
+        f"**{excess}**.",
         "",
         f"Intervals are {pct} bootstrap intervals over samples; how each verdict is decided: docs/verdicts.md. "
         "ν: C̊₁₁(k) ~ k^-ν over the ν window (ν_block: the 11, 12, 21, 22 block, as the paper fits); "

@@ -60,7 +60,7 @@ def power_line(ax, ds: xr.Dataset, k: np.ndarray, y: np.ndarray, name: str, sign
         return
     value = ds.attrs[name]
     amplitude = np.exp(np.mean(np.log(y[inside]) - sign * value * np.log(k[inside])))
-    x = np.geomspace(lo, hi, 20)
+    x = np.geomspace(k[inside].min(), k[inside].max(), 20)  # over the points fitted, not the shells' bin edges
     ax.plot(x, amplitude * x ** (sign * value), "-", color=color, lw=1,
             label=f"{label} = {value:.2f} [{ds.attrs[name + '_low']:.2f}, {ds.attrs[name + '_high']:.2f}]")
 
