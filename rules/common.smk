@@ -278,11 +278,22 @@ FIGURE_PARAMS = {"fig1_fields": {"cutoff": ANALYSIS["field_cutoff"]},
 
 
 def figure_code(figure):
-    """The figure's module and every module of src/analysis and src/formats it imports,
-    directly or through another (relative or absolute imports, packages' __init__ too):
+    """The figure's module and every module of src/analysis and src/formats it imports:
     editing any of them redraws the figure, and only the figures that use it."""
+    return imported_code(Path(workflow.basedir) / "src" / "analysis" / "figures" / f"{figure}.py")
+
+
+def table_code(script):
+    """scripts/{script}.py's modules of src/analysis and src/formats (a table's contents and
+    verdicts): editing analysis.verdicts remakes claims.md, and only the tables that use it."""
+    return imported_code(Path(workflow.basedir) / "scripts" / f"{script}.py")
+
+
+def imported_code(entry):
+    """``entry`` and every module of src/analysis and src/formats it imports, directly or
+    through another (relative or absolute imports, packages' __init__ too)."""
     src = Path(workflow.basedir) / "src"
-    todo, modules = [src / "analysis" / "figures" / f"{figure}.py"], set()
+    todo, modules = [entry], set()
     while todo:
         source = todo.pop()
         if source in modules or not source.is_file():

@@ -1,10 +1,12 @@
-# Tables: packings.csv (needs only packings), exponents.csv and claims.md (need ensembles).
+# Tables: packings.csv (needs only packings), exponents.csv and claims.md (need ensembles); each
+# also on the library code its script imports (table_code), so an edit of it remakes the table.
 
 
 rule packings_table:
     """One row per packing: condition, N, seed, P, phi, phi_J, residuals, cost, spectrum path."""
     input:
-        [path for c, n in condition_runs() for path in condition_packings(c, n)],
+        packings=[path for c, n in condition_runs() for path in condition_packings(c, n)],
+        code=table_code("packings_table"),
     output:
         summary_path("packings.csv"),
     params:
@@ -22,7 +24,8 @@ rule packings_table:
 rule exponents_table:
     """One row per condition and size: nu, eta (log slope and grid model), alpha, with intervals."""
     input:
-        [ensemble_path(c, n) for c, n in condition_runs()],
+        ensembles=[ensemble_path(c, n) for c, n in condition_runs()],
+        code=table_code("exponents_table"),
     output:
         summary_path("exponents.csv"),
     params:
@@ -56,6 +59,7 @@ else:
             # the rolling-convention sensitivity: each such condition and the role condition it varies, at its N
             **{f"rolling_{c}": ensemble_path(c, n) for c, (_, n) in ROLLING_SENSITIVITY.items()},
             **{f"rolling_reference_{c}": ensemble_path(r, n) for c, (r, n) in ROLLING_SENSITIVITY.items()},
+            code=table_code("claims"),
         output:
             report(summary_path("claims.md"), category="Tables", caption="../docs/report/claims.rst"),
         params:

@@ -48,8 +48,9 @@ def project(tmp_path_factory) -> Path:
     for name in WORKFLOW_FILES:
         source = ROOT / name
         (shutil.copytree if source.is_dir() else shutil.copy2)(source, target / name)
-    (target / "src" / "analysis").mkdir(parents=True)
-    shutil.copytree(ROOT / "src" / "analysis" / "figures", target / "src" / "analysis" / "figures")
+    for package in ("analysis", "formats"):  # the code the figure and table rules depend on (the DAG only)
+        shutil.copytree(ROOT / "src" / package, target / "src" / package,
+                        ignore=shutil.ignore_patterns("__pycache__"))
     return target
 
 
@@ -398,6 +399,19 @@ def test_ci_study_end_to_end(project):
         assert re.search(rf"^figure +{len(redrawn)}$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
         for rule in ("packing", "spectrum", "ensemble", "claims"):
             assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
+    # editing the verdict rules remakes the tables (their scripts import analysis.summary,
+    # which imports analysis.verdicts), and no packing, spectrum, ensemble or figure
+    verdicts = project / "src" / "analysis" / "verdicts.py"
+    original = verdicts.read_text()
+    verdicts.write_text(original + "# edited\n")
+    try:
+        touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
+    finally:
+        verdicts.write_text(original)
+    for rule in ("claims", "exponents_table", "packings_table"):
+        assert re.search(rf"^{rule} +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
+    for rule in ("packing", "spectrum", "ensemble", "figure"):
+        assert f"rule {rule}:" not in touched.stdout, rule
     # the report
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
     assert (project / "results" / "report.html").stat().st_size > 10000
