@@ -194,10 +194,10 @@ def plot_deviations(axes, rows: list[dict]) -> None:
     for r in good:
         axes[0].annotate(r["point"], (r["wall_s"], r["d_phi"]), fontsize=6, xytext=(3, 3), textcoords="offset points")
     if walls and max(walls) / min(walls) > 3:
-        from matplotlib.ticker import NullFormatter
+        from analysis.figures.common import log_axis
 
         axes[-1].set_xscale("log")
-        axes[-1].xaxis.set_minor_formatter(NullFormatter())  # minor labels of a short log axis overlap
+        log_axis(axes[-1].xaxis)  # labels at 1, 2, 5 x 10^n: a short log axis may hold no decade
     axes[-1].set_xlabel("wall time per packing [s] (one core)", fontsize=8)
     axes[0].set_title(f"deviation from {rows[0]['point']} (reference); bars: standard errors", fontsize=8)
 
