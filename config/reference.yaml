@@ -8,16 +8,15 @@
 #     ./study.sh --configfile config/reference.yaml
 # redraws every figure and table from the committed packings (spectra are recomputed; no
 # packing job runs).
-# Why the paper's own rate, not a faster one: the rate benchmark (results/benchmarks/
-# rate.csv, N = 1024) shows 30x and 100x making denser frictional packings (phi_J +0.02)
-# with a larger low-k C_ring_11, so the fast end is not quasi-static; at 3x and 10x too
-# few seeds were finished when this run had to start to say they are indistinguishable,
-# and their cost per packing is within a factor ~2 of the paper's (one core: ~300-850 s at
-# N = 1024 at the paper's rate, 130-250 s at 3x-10x, with outliers at every rate).  At the
-# paper's rate the whole run is an estimated 11-18 h of this machine (from those costs and
-# N = 2048 at ~2.5x the cost of 1024), about the issue's ~12 h budget; N = 4096 would add
-# more than 10 h, so 2048 is the largest N it allows.  The measured cost per packing is in
-# results/reference/summary/packings.csv (wall_seconds, md_steps) once the run is done.
+# Why the paper's own rate, not a faster one: when this run started, the rate benchmark
+# (results/benchmarks/rate.csv, N = 1024) had 30x and 100x making denser frictional
+# packings (phi_J +0.02), and too few seeds at 3x and 10x to call them indistinguishable.
+# Complete since (8 seeds per point, README "Rate convergence"): phi_J is indistinguishable
+# from the paper's rate at 3x only, the low-k C_ring_11 at every rate, and 3x would save a
+# quarter of the CPU time, so the paper's rate stays.  Measured cost of this run
+# (results/reference/summary/packings.csv): 12.3 h of one core for the 136 packings, the
+# MD steps nearly independent of N, so N = 4096 would need ~17 h more: 2048 is the largest
+# N of the issue's ~12 h budget.
 engine: {}                      # config/engine.yaml alone: the paper's schedule
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
@@ -36,7 +35,7 @@ analysis:
   n_max: 48                     # k up to 2 pi 48 / L ~ 8 at N = 2048 (L ~ 38), past the first peak
   tolerance: 1.0e-12
   nu_shells: [1, 6]             # k in [2 pi/L, ~1] at N = 2048 (L ~ 38): the paper's window scaled
-  nu_k_max: 1.0                 # and at N = 1024 (L ~ 27) shells 1-4, k <= 0.93: k <~ 1 at both (set before
+  nu_k_max: 1.0                 # and at N = 1024 (L ~ 27) shells 1-4, shell-mean k <= 0.95: k <~ 1 at both (set before
                                 # any N = 1024 ensemble was seen); from the estimated L (6.006 shells at
                                 # 2048), so every condition of one N shares its shells
   eta_window_fraction: [0.028, 0.236]  # the paper's R in [3, 25] at L ~ 106, as fractions of L
