@@ -11,12 +11,13 @@
 # Why the paper's own rate, not a faster one: when this run started, the rate benchmark
 # (results/benchmarks/rate.csv, N = 1024) had 30x and 100x making denser frictional
 # packings (phi_J +0.02), and too few seeds at 3x and 10x to call them indistinguishable.
-# Complete since (8 seeds per point, README "Rate convergence"): phi_J is indistinguishable
-# from the paper's rate at 3x only, the low-k C_ring_11 at every rate, and 3x would save a
-# quarter of the CPU time, so the paper's rate stays.  Measured cost of this run
+# Complete since (8 seeds per point, README "Rate convergence"): phi_J rises with the rate
+# with no plateau (3x already distinguishable at N = 2048), the low-k C_ring_11 does not
+# move detectably at any rate, and 3x would save only 30 % of the MD steps, so the
+# paper's rate stays.  Measured cost of this run
 # (results/reference/summary/packings.csv): 12.3 h of one core for the 136 packings, the
-# MD steps nearly independent of N, so N = 4096 would need ~17 h more: 2048 is the largest
-# N of the issue's ~12 h budget.
+# wall time per packing 2.7-3.2x that of N = 1024, so N = 4096 would need 22-27 h more:
+# 2048 is the largest N of the issue's ~12 h budget.
 engine: {}                      # config/engine.yaml alone: the paper's schedule
 conditions:
   - {name: frictional_A, mu: 1.0, model: A, protocol: standard}
