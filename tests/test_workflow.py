@@ -367,6 +367,17 @@ def test_sizes_on_the_command_line_are_read_as_integers(project):
     assert "results/packings/frictional_A/N128/seed1.nc" in result.stdout
 
 
+def dry_run_with_edit(project: Path, path: Path, edit) -> subprocess.CompletedProcess:
+    """A dry run of the ci study with ``path`` rewritten by ``edit`` (text -> text), the
+    file restored afterwards whatever happens."""
+    original = path.read_text()
+    path.write_text(edit(original))
+    try:
+        return snakemake(project, "-n", "--configfile", "config/ci.yaml")
+    finally:
+        path.write_text(original)
+
+
 def test_ci_study_end_to_end(project):
     snakemake(project, "--configfile", "config/ci.yaml")
     for path in OUTPUTS:
@@ -388,26 +399,14 @@ def test_ci_study_end_to_end(project):
     for edited, redrawn in (("fig4_off_diagonal", {"fig4_off_diagonal"}),
                             # a helper module: the figures that import it, and only those
                             ("matrices", {"fig2_cartesian_matrix", "fig3_radial_matrix"})):
-        module = figures / f"{edited}.py"
-        original = module.read_text()
-        module.write_text(original + "# edited\n")
-        try:
-            touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
-        finally:
-            module.write_text(original)
+        touched = dry_run_with_edit(project, figures / f"{edited}.py", lambda text: text + "# edited\n")
         assert set(re.findall(r"output: results/figures/(\w+)\.pdf", touched.stdout)) == redrawn, touched.stdout[-2000:]
         assert re.search(rf"^figure +{len(redrawn)}$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
         for rule in ("packing", "spectrum", "ensemble", "claims"):
             assert f"rule {rule}:" not in touched.stdout and f"\n{rule} " not in touched.stdout
     # editing the verdict rules remakes the tables (their scripts import analysis.summary,
     # which imports analysis.verdicts), and no packing, spectrum, ensemble or figure
-    verdicts = project / "src" / "analysis" / "verdicts.py"
-    original = verdicts.read_text()
-    verdicts.write_text(original + "# edited\n")
-    try:
-        touched = snakemake(project, "-n", "--configfile", "config/ci.yaml")
-    finally:
-        verdicts.write_text(original)
+    touched = dry_run_with_edit(project, project / "src" / "analysis" / "verdicts.py", lambda text: text + "# edited\n")
     for rule in ("claims", "exponents_table", "packings_table"):
         assert re.search(rf"^{rule} +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
     for rule in ("packing", "spectrum", "ensemble", "figure"):
@@ -416,13 +415,8 @@ def test_ci_study_end_to_end(project):
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
     assert (project / "results" / "report.html").stat().st_size > 10000
     # an edit of config/engine.yaml reruns every packing (and only what follows from them)
-    engine_yaml = project / "config" / "engine.yaml"
-    original = engine_yaml.read_text()
-    engine_yaml.write_text(original.replace("target_pressure: 10.0", "target_pressure: 20.0"))
-    try:
-        edited = snakemake(project, "-n", "--configfile", "config/ci.yaml")
-    finally:
-        engine_yaml.write_text(original)
+    edited = dry_run_with_edit(project, project / "config" / "engine.yaml",
+                               lambda text: text.replace("target_pressure: 10.0", "target_pressure: 20.0"))
     assert re.search(r"^packing +12$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
     restored = snakemake(project, "-n", "--configfile", "config/ci.yaml").stdout
     assert not re.search(r"^packing +\d+$", restored, re.MULTILINE)  # restored: the packings stand
