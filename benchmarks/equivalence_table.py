@@ -16,16 +16,20 @@ each earlier one; the first is the sweep's reference) and every quantity with a 
   margin; E[ln X - ln Y] = 0 then.  Mean and standard error over the pairs, Student t
   intervals with n - 1 degrees of freedom;
 * the ensembles' low-k C_ring_11 (``C11_low_k``): the log of the two independent
-  ensembles' ratio, its standard error from theirs (delta method), normal intervals;
-  margin ln(1 + m).
+  ensembles' ratio, its standard error from theirs (delta method; each from the scatter
+  of its packings' shares, benchmarks/sweep_table.py), Student t intervals at the
+  Welch-Satterthwaite degrees of freedom; margin ln(1 + m).  Independent although the
+  arms share their seeds: the pairs are nearly uncorrelated, and ignoring a positive
+  correlation only widens the interval.
 
 Verdicts: ``equivalent`` (the 1 - 2 alpha interval inside the margin), ``beyond margin``
 (that interval wholly outside it: the difference exceeds the margin), ``inconclusive``
 (neither).  ``zero_excluded``: whether the 1 - alpha interval excludes 0 (a difference is
-detected, within the margin or not).  ``pairs_needed``: the pairs at which a true
-difference of 0 with this scatter would be found equivalent with 80 % power,
-((z_{1-alpha} + z_{0.9}) s / margin)^2.  Each row is one test: a sweep's table holds many,
-so one "beyond margin" or "zero excluded" among them is to be read against their number.
+detected, within the margin or not).  ``pairs_needed``: the pairs (for the ensembles:
+samples per arm) at which a true difference of 0 with this scatter would be found
+equivalent with 80 % power (:func:`pairs_needed`, exact for normal differences).
+Each row is one test: a sweep's table holds many, so one "beyond margin" or "zero
+excluded" among them is to be read against their number.
 Run by rules/benchmarks.smk (``snakemake`` object).
 """
 
@@ -33,7 +37,7 @@ import math
 from pathlib import Path
 
 import numpy as np
-from scipy import stats
+from scipy import integrate, special, stats
 from sweep_table import ensemble_numbers, load_records, mean_se, sample_low_k_power  # beside this script
 
 from analysis.windows import FitWindows
@@ -75,19 +79,46 @@ def verdict(difference: float, se: float, margin: float, quantile_tost: float) -
     return "inconclusive"
 
 
-def pairs_needed(se: float, pairs: int, margin: float, alpha: float, power: float = POWER) -> int:
-    """Pairs at which a true difference of 0 with this scatter (se sqrt(pairs)) is found
-    equivalent with probability ``power`` (normal approximation)."""
-    spread = se * math.sqrt(pairs)
+def equivalence_power(n: int, spread: float, margin: float, alpha: float) -> float:
+    """Probability that n pairs of a true difference 0 and scatter ``spread`` (the sd of
+    one pair's difference) are found equivalent: P(|mean| + t_{1-alpha} s / sqrt(n) <
+    margin), exact for normal differences (the mean normal, s^2 (n-1) / spread^2 chi^2 with
+    n - 1 degrees of freedom, integrated over the latter)."""
+    dof = n - 1
+    quantile = stats.t(dof).ppf(1 - alpha)
+    reach = margin * math.sqrt(n) / spread
+
+    def integrand(u: float) -> float:
+        c = reach - quantile * math.sqrt(u / dof)
+        return (2 * special.ndtr(c) - 1) * math.exp(stats.chi2.logpdf(u, dof)) if c > 0 else 0.0
+
+    upper = min((reach / quantile) ** 2 * dof,  # beyond it c <= 0
+                float(stats.chi2.isf(1e-14, dof)))  # and beyond this the chi^2 has no weight
+    return float(integrate.quad(integrand, 0.0, upper, limit=200)[0])
+
+
+def pairs_needed(spread: float, margin: float, alpha: float, power: float = POWER) -> int:
+    """The fewest pairs (or samples per arm) at which a true difference of 0 with this
+    scatter (``spread``: the standard error times the square root of the count) is found
+    equivalent with probability ``power`` (:func:`equivalence_power`), from the normal
+    estimate ((z_{1-alpha} + z_{1-(1-power)/2}) spread / margin)^2 upwards."""
+    if spread <= 0.0:
+        return MIN_SEEDS  # no scatter: any count of pairs shows it
     z = stats.norm.ppf(1 - alpha) + stats.norm.ppf(1 - (1 - power) / 2)
-    return math.ceil((z * spread / margin) ** 2)
+    n = max(MIN_SEEDS, math.ceil((z * spread / margin) ** 2))
+    while n > MIN_SEEDS and equivalence_power(n - 1, spread, margin, alpha) >= power:
+        n -= 1
+    while equivalence_power(n, spread, margin, alpha) < power:
+        n += 1
+    return n
 
 
 def row(point: str, against: str, quantity: str, kind: str, pairs: int, difference: float, se: float,
-        margin: float, alpha: float, dof: float | None) -> dict:
-    """One comparison on the test's scale (``margin`` already there): intervals from
-    Student t (``dof``) or normal (``dof`` None)."""
-    dist = stats.t(dof) if dof else stats.norm
+        margin: float, alpha: float, dof: float, spread: float | None = None) -> dict:
+    """One comparison on the test's scale (``margin`` already there), intervals from Student
+    t at ``dof``; ``spread`` for pairs_needed (default se sqrt(pairs))."""
+    dist = stats.t(dof)
+    spread = se * math.sqrt(pairs) if spread is None else spread
     q_tost, q_two = float(dist.ppf(1 - alpha)), float(dist.ppf(1 - alpha / 2))
     return {"point": point, "against": against, "quantity": quantity, "kind": kind, "pairs": pairs,
             "difference": difference, "se": se, "tost_low": difference - q_tost * se,
@@ -95,7 +126,7 @@ def row(point: str, against: str, quantity: str, kind: str, pairs: int, differen
             "two_sided_high": difference + q_two * se, "margin": margin,
             "verdict": verdict(difference, se, margin, q_tost),
             "zero_excluded": bool(np.isfinite(se) and abs(difference) > q_two * se),
-            "pairs_needed": pairs_needed(se, pairs, margin, alpha) if np.isfinite(se) else None}
+            "pairs_needed": pairs_needed(spread, margin, alpha) if np.isfinite(spread) else None}
 
 
 def paired_rows(point: str, against: str, mine: dict, theirs: dict, margins: dict, alpha: float) -> list[dict]:
@@ -116,11 +147,16 @@ def paired_rows(point: str, against: str, mine: dict, theirs: dict, margins: dic
 
 
 def ensemble_row(point: str, against: str, mine: dict, theirs: dict, margin: float, alpha: float) -> dict:
-    """The two ensembles' low-k C_ring_11 as a log ratio (independent ensembles)."""
+    """The two ensembles' low-k C_ring_11 as a log ratio (independent ensembles): standard
+    error by the delta method, Welch-Satterthwaite degrees of freedom; ``pairs_needed``
+    counts samples per arm, for two arms of this scatter."""
     log_ratio = math.log(mine["C11_low_k"] / theirs["C11_low_k"])
-    se = math.hypot(mine["C11_low_k_se"] / mine["C11_low_k"], theirs["C11_low_k_se"] / theirs["C11_low_k"])
-    return row(point, against, "C11_low_k", "ensembles", min(mine["samples"], theirs["samples"]), log_ratio, se,
-               margin_on_test_scale("C11_low_k", margin), alpha, None)
+    arms = [(arm["C11_low_k_se"] / arm["C11_low_k"]) ** 2 for arm in (mine, theirs)]  # relative variances
+    counts = [mine["samples"], theirs["samples"]]
+    dof = sum(arms) ** 2 / sum(v**2 / (n - 1) for v, n in zip(arms, counts, strict=True))
+    spread = math.sqrt(sum(v * n for v, n in zip(arms, counts, strict=True)))
+    return row(point, against, "C11_low_k", "ensembles", min(counts), log_ratio, math.sqrt(sum(arms)),
+               margin_on_test_scale("C11_low_k", margin), alpha, dof, spread)
 
 
 def equivalence_rows(records: list[dict], points: list[str], settings: dict, margins: dict, alpha: float) -> list[dict]:

@@ -10,7 +10,8 @@ For each point (the first is the reference):
   over seeds), largest force/torque residual, largest balance residuals of Eqs. (div)
   and (mech) over the spectra;
 * from the point's ensemble (:func:`analysis.ensemble.ensemble_dataset`): the low-k
-  C_ring_11 (mean over the lowest shells, standard error over samples); the off-diagonal
+  C_ring_11 (mean over the lowest shells; standard error from the scatter of the
+  packings' shares of it, so the shells' covariance counts); the off-diagonal
   C_ring_13 over C_ring_11 there (zero by symmetry in the ensemble mean: what is left is
   sample noise, the "numerical inaccuracies" of the paper's Fig. 4); the spread of the four
   off-diagonal entries C_ring_13, 14, 23, 24 (equal wherever balance, Eq. mech, holds)
@@ -36,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.correlations import low_k_power
-from analysis.ensemble import ensemble_dataset
+from analysis.ensemble import ensemble_dataset, pooled_correlations
 from analysis.windows import FitWindows
 from formats.spectrum import read_spectrum, read_spectrum_file
 from formats.tables import save_figure, write_csv
@@ -84,13 +85,17 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows
                            radii=windows.radii(length), confidence=confidence, resamples=SWEEP_RESAMPLES)
     c, e = ens["C_radial_shell"].values, ens["C_radial_shell_error"].values
     low = slice(0, low_k_shells)
+    # each packing's share of the ensemble's low-k C_ring_11 (their mean is the ensemble's):
+    # its standard error from their scatter keeps the covariance of the shells, which
+    # combining the shells' errors as independent would drop
+    low_k_samples = pooled_correlations(spectra).per_sample_radial_shell[:, 0, 0, low].mean(axis=1)
     off = np.array([c[0, 2, 0], c[0, 3, 0], c[1, 2, 0], c[1, 3, 0]]).real
     a = ens.attrs
     c11 = float(np.mean(c[0, 0, low].real))
     return {"C11_low_k": c11,
             "C13_low_k_rel": float(np.mean(c[0, 2, low].real)) / c11,
             "C13_low_k_rel_se": float(np.sqrt(np.sum(e[0, 2, low].real ** 2)) / low_k_shells) / c11,
-            "C11_low_k_se": float(np.sqrt(np.sum(e[0, 0, low].real ** 2)) / low_k_shells),
+            "C11_low_k_se": float(low_k_samples.std(ddof=1) / np.sqrt(len(low_k_samples))),
             "off_diagonal_spread": float((off.max() - off.min()) / c[0, 0, 0].real),
             "nu": a["nu"], "nu_low": a["nu_low"], "nu_high": a["nu_high"],
             "eta": a["eta"], "eta_low": a["eta_low"], "eta_high": a["eta_high"]}

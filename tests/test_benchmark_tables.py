@@ -153,3 +153,24 @@ def test_a_packing_of_other_settings_is_refused_naming_them(study_packing, tmp_p
         run_point().run(json.dumps(engine), change.get("n", 32), change.get("seed", 3), 4, 1e-12,
                         tmp_path / "s.spectrum.nc", tmp_path / "ckpt", reuse=path)
     assert not (tmp_path / "s.spectrum.nc").exists()
+
+
+def test_the_low_k_standard_error_keeps_the_shells_covariance(tmp_path):
+    """Packings whose spectra differ by an amplitude a_i alone: shells 1 and 2 rise and
+    fall together, each packing's share of the ensemble's low-k C_ring_11 is proportional
+    to (a_i - <a>)^2, and the standard error is that scatter's (relative: sd / mean /
+    sqrt(n)); combining the two shells' errors as independent would give less, by a
+    factor (C_1 + C_2) / sqrt(C_1^2 + C_2^2) up to sqrt(2)."""
+    amplitudes = np.random.default_rng(5).uniform(0.5, 2.0, 12)
+    base = spectra(1)[0]
+    records = []
+    for seed, amplitude in enumerate(amplitudes, start=1):
+        ds = base.copy(deep=True)
+        for name in ("sigma_k_real", "sigma_k_imag"):
+            ds[name] = ds[name] * amplitude
+        ds.to_netcdf(tmp_path / f"seed{seed}.spectrum.nc")
+        records.append(record(tmp_path, seed, f"seed{seed}.spectrum.nc", 0.79))
+    numbers = sweep_table().ensemble_numbers(records, 2, SETTINGS["windows"], 0.95)
+    shares = (amplitudes - amplitudes.mean()) ** 2
+    expected = shares.std(ddof=1) / shares.mean() / np.sqrt(len(shares))
+    assert numbers["C11_low_k_se"] / numbers["C11_low_k"] == pytest.approx(expected, rel=1e-9)

@@ -37,3 +37,21 @@ def test_a_copy_has_the_same_digest_and_any_edit_changes_it(tmp_path):
     renamed = engine_code_digest(copy)
     (copy / "plugin" / "build" / "other.cpp").write_text("// another")
     assert engine_code_digest(copy) == renamed  # build products are not code
+
+
+def test_the_workflows_plugin_digest_changes_with_every_plugin_source(tmp_path):
+    """build_plugin.source_digest, the packing rule's ``plugin`` parameter: any edit of a
+    C++ source or header, or a new header, changes it (so Snakemake reruns the packings)."""
+    from engine.build_plugin import PLUGIN_SOURCES, SOURCE_DIR, source_digest
+
+    copy = copy_of_engine(tmp_path) / "plugin"
+    original = source_digest(copy)
+    assert original == source_digest() and source_digest(SOURCE_DIR) == original
+    for path in [copy / name for name in PLUGIN_SOURCES] + sorted(copy.glob("*.h")):
+        text = path.read_bytes()
+        path.write_bytes(text + b"// edited\n")
+        assert source_digest(copy) != original, path.name
+        path.write_bytes(text)
+    assert source_digest(copy) == original
+    (copy / "extra_law.h").write_text("// a new header\n")
+    assert source_digest(copy) != original

@@ -85,19 +85,22 @@ def test_only_shared_seeds_are_paired_and_too_few_give_no_row(eq):
     assert eq.paired_rows("b", "a", two, a, {"P": 0.25}, 0.05) == []
 
 
-def test_pairs_needed_gives_the_power_asked_for(eq):
-    """At pairs_needed pairs, a true zero difference is found equivalent ~80 % of the time."""
-    se, pairs, margin = 0.12, 16, 0.10
-    needed = eq.pairs_needed(se, pairs, margin, 0.05)
-    spread = se * np.sqrt(pairs)
+@pytest.mark.parametrize("spread, margin", [(0.48, 0.10), (0.52, math.log(1.25))])
+def test_pairs_needed_gives_the_power_asked_for(eq, spread, margin):
+    """At pairs_needed pairs (~200, and ~48 as for the low-k power at N = 512, where the t
+    quantiles matter), a true zero difference is found equivalent ~80 % of the time."""
+    needed = eq.pairs_needed(spread, margin, 0.05)
     rng = np.random.default_rng(1)
-    found = 0
-    trials = 2000
-    for _ in range(trials):
-        d = spread * rng.standard_normal(needed)
-        se_d = d.std(ddof=1) / np.sqrt(needed)
-        found += eq.verdict(d.mean(), se_d, margin, stats.t(needed - 1).ppf(0.95)) == "equivalent"
-    assert found / trials == pytest.approx(0.8, abs=0.04)
+    trials = 4000
+    d = spread * rng.standard_normal((trials, needed))
+    se = d.std(axis=1, ddof=1) / np.sqrt(needed)
+    q = stats.t(needed - 1).ppf(0.95)
+    found = sum(eq.verdict(m, e, margin, q) == "equivalent" for m, e in zip(d.mean(axis=1), se, strict=True))
+    assert found / trials == pytest.approx(0.8, abs=0.025)
+    # the fewest that reach the power: one pair fewer falls short; less scatter needs fewer
+    assert eq.equivalence_power(needed - 1, spread, margin, 0.05) < 0.8 <= eq.equivalence_power(needed, spread,
+                                                                                               margin, 0.05)
+    assert eq.pairs_needed(spread * 0.98, margin, 0.05) < needed
 
 
 def test_the_ensembles_are_compared_as_independent_on_the_log_scale(eq):
@@ -106,7 +109,23 @@ def test_the_ensembles_are_compared_as_independent_on_the_log_scale(eq):
     row = eq.ensemble_row("b", "a", mine, theirs, 0.25, 0.05)
     assert row["difference"] == pytest.approx(math.log(1.2))
     assert row["se"] == pytest.approx(np.hypot(0.1, 0.1))
-    assert row["verdict"] == "inconclusive"  # ln 1.2 +- 1.645 * 0.14: neither inside nor beyond ln 1.25
+    # Welch-Satterthwaite: two arms of equal relative variance and 16 samples: 30 degrees of freedom
+    assert row["tost_high"] - row["difference"] == pytest.approx(stats.t(30).ppf(0.95) * row["se"])
+    assert row["verdict"] == "inconclusive"  # ln 1.2 +- 1.70 * 0.14: neither inside nor beyond ln 1.25
+    # samples per arm: 16 per arm at this scatter would need (t + t) 0.4 sqrt(2) / ln 1.25 squared
+    assert row["pairs_needed"] == eq.pairs_needed(0.4 * math.sqrt(2), math.log(1.25), 0.05)
+
+
+def test_unequal_ensembles_count_samples_per_arm(eq):
+    """An arm of 48 against one of 16, each of relative scatter 0.4 per sample: the need is
+    for two equal arms of that scatter, not the smaller arm's count scaled."""
+    mine = {"C11_low_k": 50.0, "C11_low_k_se": 50.0 * 0.4 / math.sqrt(48), "samples": 48}
+    theirs = {"C11_low_k": 50.0, "C11_low_k_se": 50.0 * 0.4 / math.sqrt(16), "samples": 16}
+    row = eq.ensemble_row("b", "a", mine, theirs, 0.25, 0.05)
+    assert row["se"] == pytest.approx(0.4 * math.sqrt(1 / 48 + 1 / 16))
+    assert row["pairs_needed"] == eq.pairs_needed(0.4 * math.sqrt(2), math.log(1.25), 0.05)
+    a, b = 0.16 / 48, 0.16 / 16
+    assert row["tost_high"] == pytest.approx(stats.t((a + b) ** 2 / (a**2 / 47 + b**2 / 15)).ppf(0.95) * row["se"])
 
 
 def test_bad_margins_are_named(eq):

@@ -420,6 +420,13 @@ def test_ci_study_end_to_end(project):
     assert re.search(r"^packing +12$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
     restored = snakemake(project, "-n", "--configfile", "config/ci.yaml").stdout
     assert not re.search(r"^packing +\d+$", restored, re.MULTILINE)  # restored: the packings stand
+    # a changed plugin digest (any edit of the C++ sources changes it: test_code_digest)
+    # reruns every packing through the rule's ``plugin`` parameter
+    edited = dry_run_with_edit(project, project / "rules" / "common.smk",
+                               lambda text: text.replace("PLUGIN_DIGEST = plugin_digest()",
+                                                         'PLUGIN_DIGEST = plugin_digest() + "-edited"'))
+    assert re.search(r"^packing +12$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
+    assert "Params have changed" in edited.stdout + edited.stderr
 
 
 def test_tiny_benchmark_target_end_to_end(project):

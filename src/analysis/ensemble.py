@@ -56,7 +56,7 @@ from formats.netcdf import netcdf_global_attributes, write_atomically
 from formats.spectrum import COMPONENTS, complex_values, read_spectrum_file
 
 from .cli import increasing_range, refuse, run_reporting_bad_input, writable_output
-from .correlations import block_average, correlation_matrices
+from .correlations import CorrelationMatrices, block_average, correlation_matrices
 from .fits import Exponent, bootstrap_exponent, expanded_tail, grid_model_exponent, log_slope, percentile_interval
 from .spectrum_file import stale_spectra
 from .transforms import transform_tabulated
@@ -94,14 +94,11 @@ def _nu_plus_eta_grid(shell_k, per_shell_11, nu_window, radii, vp_rows, eta_wind
             "nu_plus_eta_grid_high": high}
 
 
-def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], eta_window: tuple[float, float],
-                     torque_window: tuple[float, float] | None = None, *, radii: np.ndarray, confidence: float,
-                     resamples: int, transform_r: np.ndarray | None = None) -> xr.Dataset:
-    """The ensemble file's dataset (formats.ensemble) of ``spectra`` (one condition and
-    size): correlation matrices, V_P at ``radii`` [length], transforms at ``transform_r``
-    (default 64 distances from 1 to L/2), and the exponents fitted in ``nu_window``
-    [1/length], ``eta_window`` [length] and ``torque_window`` (default: the nu window),
-    with ``confidence`` intervals from ``resamples`` bootstrap resamples."""
+def pooled_correlations(spectra: list[xr.Dataset]) -> CorrelationMatrices:
+    """C and C_ring (Eqs. fourcarcor, eq:fourier:radial:corr) of ``spectra`` of one condition
+    and size, on their mean cell side L: wavevectors k = 2 pi n / L [1/length], each
+    sample's spectrum weighted by its side over L, so that C = A <|sigma|^2> keeps each
+    sample's own area.  Refuses fewer than 2 spectra or mixed n_max."""
     if len(spectra) < 2:
         raise ValueError(f"an ensemble needs at least 2 spectra, got {len(spectra)}")
     n_max = {int(ds.attrs["n_max"]) for ds in spectra}
@@ -110,11 +107,25 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     n_max = n_max.pop()
     lengths = np.array([float(ds.attrs["box_length"]) for ds in spectra])
     mean_length = float(lengths.mean())
-    n = np.arange(-n_max, n_max + 1)
-    k = 2 * np.pi * n / mean_length
+    k = 2 * np.pi * np.arange(-n_max, n_max + 1) / mean_length
     weights = np.sqrt(lengths**2 / mean_length**2)  # C = A <|sigma|^2>: each sample with its area
     values = np.stack([complex_values(ds) for ds in spectra]) * weights[:, None, None, None]
-    c = correlation_matrices(values, k, mean_length)
+    return correlation_matrices(values, k, mean_length)
+
+
+def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], eta_window: tuple[float, float],
+                     torque_window: tuple[float, float] | None = None, *, radii: np.ndarray, confidence: float,
+                     resamples: int, transform_r: np.ndarray | None = None) -> xr.Dataset:
+    """The ensemble file's dataset (formats.ensemble) of ``spectra`` (one condition and
+    size): correlation matrices, V_P at ``radii`` [length], transforms at ``transform_r``
+    (default 64 distances from 1 to L/2), and the exponents fitted in ``nu_window``
+    [1/length], ``eta_window`` [length] and ``torque_window`` (default: the nu window),
+    with ``confidence`` intervals from ``resamples`` bootstrap resamples."""
+    c = pooled_correlations(spectra)
+    lengths = np.array([float(ds.attrs["box_length"]) for ds in spectra])
+    mean_length, k = c.box_length, c.k
+    n_max = (len(k) - 1) // 2
+    n = np.arange(-n_max, n_max + 1)
 
     radii = np.asarray(radii, dtype=float)
     parts = [pressure_variance(complex_values(ds)[0][None], 2 * np.pi * n / length, length, radii)

@@ -66,12 +66,14 @@ def mpi_compiler() -> Path:
     return Path(found)
 
 
-def source_digest() -> str:
-    """Hash of the plugin's C++ sources: a workflow parameter of every packing, so that
-    editing the contact law reruns the packings it made."""
+def source_digest(source_dir: Path = SOURCE_DIR) -> str:
+    """Hash of the plugin's C++ sources in ``source_dir`` (the sources and every header): a
+    workflow parameter of every packing, so that editing the contact law reruns the
+    packings it made."""
+    headers = tuple(sorted(path.name for path in source_dir.glob("*.h")))
     digest = hashlib.sha256()
-    for name in PLUGIN_SOURCES + PLUGIN_HEADERS:
-        digest.update((SOURCE_DIR / name).read_bytes())
+    for name in PLUGIN_SOURCES + headers:
+        digest.update((source_dir / name).read_bytes())
     return digest.hexdigest()[:16]
 
 
