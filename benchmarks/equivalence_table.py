@@ -10,7 +10,8 @@ each earlier one; the first is the sweep's reference) and every quantity with a 
 * seed-paired quantities (the same start state): phi_J, phi and z at the target and P
   (differences), and each packing's low-k power A |sigma_1(k)|^2 over the lowest shells
   (``low_k_power``: the mean log ratio of the pairs, margin ln(1 + m): a factor 1 + m
-  either way).  The log, not the mean of the ratios minus 1: a packing's low-k power
+  either way) and in each of them alone (``shell1_power``, ``shell2_power``, ...: margin
+  key ``shell_power``).  The log, not the mean of the ratios minus 1: a packing's low-k power
   averages few modes (CV ~0.4 at N = 512), and for two nearly independent arms
   E[X/Y] - 1 ~ CV^2 > 0 even when X and Y have one distribution, a bias as large as the
   margin; E[ln X - ln Y] = 0 then.  Mean and standard error over the pairs, Student t
@@ -47,7 +48,8 @@ COLUMNS = ["point", "against", "quantity", "kind", "pairs", "difference", "se", 
            "two_sided_low", "two_sided_high", "margin", "verdict", "zero_excluded", "pairs_needed"]
 PAIRED = {"jamming_packing_fraction": "phi_J", "packing_fraction": "phi", "coordination": "z", "pressure": "P",
           "low_k_power": "low_k_power"}
-LOGARITHMIC = ("low_k_power", "C11_low_k")  # compared as log ratios; their margins are relative
+SHELL_POWER = "shell_power"  # margin key of each lowest shell's own power, one row per shell
+LOGARITHMIC = ("low_k_power", SHELL_POWER, "C11_low_k")  # compared as log ratios; their margins are relative
 MIN_SEEDS = 3  # fewer pairs cannot make a Student t interval worth a verdict
 POWER = 0.8  # of pairs_needed
 
@@ -55,7 +57,7 @@ POWER = 0.8  # of pairs_needed
 def margin_problems(margins: dict) -> list[str]:
     """What is wrong with config ``timestep_control.equivalence.margins`` ([] if nothing):
     checked when the workflow's DAG is built, before any packing runs."""
-    known = [*PAIRED.values(), "C11_low_k"]
+    known = [*PAIRED.values(), SHELL_POWER, "C11_low_k"]
     problems = [f"timestep_control.equivalence.margins: unknown quantity {name!r} (known: {', '.join(known)})"
                 for name in margins if name not in known]
     problems += [f"timestep_control.equivalence.margins.{name} = {value!r} must be a number > 0"
@@ -64,8 +66,18 @@ def margin_problems(margins: dict) -> list[str]:
 
 
 def margin_on_test_scale(quantity: str, margin: float) -> float:
-    """The margin on the scale of the test: ln(1 + m) for a relative quantity."""
+    """The margin on the scale of the test (``quantity``: its margin key): ln(1 + m) for a
+    relative quantity."""
     return math.log1p(margin) if quantity in LOGARITHMIC else margin
+
+
+def paired_tests(margins: dict, low_k_shells: int) -> list[tuple[str, str]]:
+    """(record key, margin key) of every seed-paired test the margins ask for: the state
+    quantities, the low-k power over the lowest shells, and each of those shells alone."""
+    tests = [(key, quantity) for key, quantity in PAIRED.items() if quantity in margins]
+    if SHELL_POWER in margins:
+        tests += [(f"shell{shell}_power", SHELL_POWER) for shell in range(1, low_k_shells + 1)]
+    return tests
 
 
 def verdict(difference: float, se: float, margin: float, quantile_tost: float) -> str:
@@ -129,20 +141,23 @@ def row(point: str, against: str, quantity: str, kind: str, pairs: int, differen
             "pairs_needed": pairs_needed(spread, margin, alpha) if np.isfinite(spread) else None}
 
 
-def paired_rows(point: str, against: str, mine: dict, theirs: dict, margins: dict, alpha: float) -> list[dict]:
-    """Seed-paired comparisons of two points' records (``{seed: record}``)."""
+def paired_rows(point: str, against: str, mine: dict, theirs: dict, margins: dict, alpha: float,
+                low_k_shells: int = 0) -> list[dict]:
+    """Seed-paired comparisons of two points' records (``{seed: record}``); rows named by the
+    record key's quantity (``shell1_power`` ... for the shells, up to ``low_k_shells``)."""
     seeds = sorted(set(mine) & set(theirs))
+    if len(seeds) < MIN_SEEDS:
+        return []
     rows = []
-    for key, quantity in PAIRED.items():
-        if quantity not in margins or len(seeds) < MIN_SEEDS:
-            continue
-        if quantity in LOGARITHMIC:
+    for key, margin_key in paired_tests(margins, low_k_shells):
+        if margin_key in LOGARITHMIC:
             differences = [math.log(mine[s][key] / theirs[s][key]) for s in seeds]
         else:
             differences = [mine[s][key] - theirs[s][key] for s in seeds]
         mean, se = mean_se(differences)
+        quantity = PAIRED.get(key, key)
         rows.append(row(point, against, quantity, "paired", len(seeds), mean, se,
-                        margin_on_test_scale(quantity, margins[quantity]), alpha, len(seeds) - 1))
+                        margin_on_test_scale(margin_key, margins[margin_key]), alpha, len(seeds) - 1))
     return rows
 
 
@@ -169,13 +184,16 @@ def equivalence_rows(records: list[dict], points: list[str], settings: dict, mar
         ok = [r for r in records if r["folder"].name == point and r["status"] == "ok"]
         for r in ok:
             r["low_k_power"] = sample_low_k_power(r, settings["low_k_shells"])
+            for shell in range(1, settings["low_k_shells"] + 1):
+                r[f"shell{shell}_power"] = sample_low_k_power(r, shell, shell)
         by_point[point] = {r["seed"]: r for r in ok}
         ensembles[point] = ensemble_numbers(ok, settings["low_k_shells"], settings["windows"], settings["confidence"])
         ensembles[point]["samples"] = len(ok)
     rows = []
     for i, point in enumerate(points):
         for against in points[:i]:
-            rows += paired_rows(point, against, by_point[point], by_point[against], margins, alpha)
+            rows += paired_rows(point, against, by_point[point], by_point[against], margins, alpha,
+                                settings["low_k_shells"])
             if "C11_low_k" in margins and "C11_low_k" in ensembles[point] and "C11_low_k" in ensembles[against]:
                 rows.append(ensemble_row(point, against, ensembles[point], ensembles[against],
                                          margins["C11_low_k"], alpha))

@@ -101,10 +101,11 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows
             "eta": a["eta"], "eta_low": a["eta_low"], "eta_high": a["eta_high"]}
 
 
-def sample_low_k_power(record: dict, low_k_shells: int) -> float:
-    """The low-k power (:func:`analysis.correlations.low_k_power`) of one record's spectrum."""
+def sample_low_k_power(record: dict, last_shell: int, first_shell: int = 1) -> float:
+    """The low-k power (:func:`analysis.correlations.low_k_power`) of one record's spectrum
+    over shells ``first_shell``..``last_shell``."""
     spectrum = read_spectrum(read_spectrum_file(record["folder"] / record["spectrum"]))
-    return low_k_power(spectrum.values, spectrum.k, spectrum.box_length, low_k_shells)
+    return low_k_power(spectrum.values, spectrum.k, spectrum.box_length, last_shell, first_shell)
 
 
 def packing_wall_seconds(record: dict) -> float:

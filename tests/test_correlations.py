@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from analysis.balance import rotation_matrices
-from analysis.correlations import block_average, correlation_matrices
+from analysis.correlations import block_average, correlation_matrices, low_k_power, shell_index
 from analysis.network import ContactNetwork
 from analysis.spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 
@@ -64,3 +64,18 @@ def test_normal_fluctuations_give_a_size_independent_c11():
 def test_block_average_is_the_mean_of_the_pressure_block():
     m = np.arange(4 * 4 * 3, dtype=float).reshape(4, 4, 3)
     assert np.allclose(block_average(m), (m[0, 0] + m[0, 1] + m[1, 0] + m[1, 1]) / 4)
+
+
+def test_low_k_power_pools_the_modes_of_its_shells():
+    """A sample's power over shells 1-2 is the mode-weighted mean of shell 1's and shell 2's
+    alone, each A |sigma_1|^2 averaged over its own wavevectors."""
+    rng = np.random.default_rng(4)
+    box, n_max = 12.0, 6
+    k = 2 * np.pi * np.arange(-n_max, n_max + 1) / box
+    values = rng.standard_normal((4, k.size, k.size)) + 1j * rng.standard_normal((4, k.size, k.size))
+    index = shell_index(k, box)
+    shells = [low_k_power(values, k, box, s, s) for s in (1, 2)]
+    modes = [(index == s).sum() for s in (1, 2)]
+    assert shells[0] == np.mean(np.abs(values[0][index == 1]) ** 2) * box**2
+    assert modes == [8, 12]  # round(|n|) = 1: the (1, 0) and (1, 1) families; 2: (2, 0) and (2, 1)
+    assert np.isclose(low_k_power(values, k, box, 2), np.average(shells, weights=modes), rtol=1e-14)

@@ -64,6 +64,24 @@ def test_paired_differences_of_known_mean_and_scatter(eq):
     assert rows["P"]["pairs"] == n
 
 
+def test_each_lowest_shell_is_tested_alone(eq):
+    """margins.shell_power gives one log-ratio row per shell up to low_k_shells: shell 1
+    raised by exactly x1.3 in every pair is beyond a factor 1.25, shell 2 untouched is
+    equivalent."""
+    rng = np.random.default_rng(11)
+    n = 20
+    base = {"shell1_power": 40 * rng.exponential(size=n) + 1, "shell2_power": 40 * rng.exponential(size=n) + 1}
+    other = {"shell1_power": base["shell1_power"] * 1.3, "shell2_power": base["shell2_power"].copy()}
+    rows = {r["quantity"]: r for r in eq.paired_rows("b", "a", records(other), records(base), {"shell_power": 0.25},
+                                                     0.05, low_k_shells=2)}
+    assert set(rows) == {"shell1_power", "shell2_power"}
+    assert rows["shell1_power"]["difference"] == pytest.approx(math.log(1.3))
+    assert rows["shell1_power"]["verdict"] == "beyond margin"
+    assert rows["shell2_power"]["verdict"] == "equivalent" and rows["shell2_power"]["margin"] == pytest.approx(
+        math.log(1.25))
+    assert eq.paired_rows("b", "a", records(other), records(base), {"shell_power": 0.25}, 0.05) == []  # no shells
+
+
 def test_two_arms_of_one_distribution_are_not_biased_apart(eq):
     """Independent packings' low-k powers of one distribution (Gamma, CV 0.43 as measured at
     N = 512): the mean ratio minus 1 is biased by ~CV^2 / (1 - CV^2) ~ +0.22, the log ratio not."""
@@ -129,7 +147,7 @@ def test_unequal_ensembles_count_samples_per_arm(eq):
 
 
 def test_bad_margins_are_named(eq):
-    assert eq.margin_problems({"phi_J": 0.004, "C11_low_k": 0.25}) == []
+    assert eq.margin_problems({"phi_J": 0.004, "C11_low_k": 0.25, "shell_power": 0.25}) == []
     problems = " | ".join(eq.margin_problems({"phiJ": 0.004, "z": -1, "P": "a lot"}))
     assert "unknown quantity 'phiJ'" in problems and "margins.z = -1 must be a number > 0" in problems
     assert "margins.P = 'a lot'" in problems

@@ -50,13 +50,13 @@ def shell_index(k: np.ndarray, box_length: float) -> np.ndarray:
     return np.rint(np.hypot(nx, ny)).astype(int)
 
 
-def low_k_power(values: np.ndarray, k: np.ndarray, box_length: float, shells: int) -> float:
-    """One sample's A |sigma_1(k)|^2 averaged over the wavevectors of shells 1..``shells``
-    (``values``: its (4, M, M) spectrum; no ensemble mean removed: a per-sample number,
-    for paired comparisons of the same seed; sigma_1 is the same in the Cartesian and
-    radial frames)."""
+def low_k_power(values: np.ndarray, k: np.ndarray, box_length: float, shells: int, first_shell: int = 1) -> float:
+    """One sample's A |sigma_1(k)|^2 averaged over the wavevectors of shells
+    ``first_shell``..``shells`` (``values``: its (4, M, M) spectrum; no ensemble mean
+    removed: a per-sample number, for paired comparisons of the same seed; sigma_1 is the
+    same in the Cartesian and radial frames)."""
     index = shell_index(k, box_length)
-    low = (index >= 1) & (index <= shells)
+    low = (index >= first_shell) & (index <= shells)
     return float(box_length**2 * np.mean(np.abs(values[0][low]) ** 2))
 
 
