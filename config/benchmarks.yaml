@@ -73,8 +73,11 @@ rate:
 timestep_control:
   sizes: [512, 2048]
   # 48 at N = 512 since 2026-12-18: 16 pairs left the low-k C_ring_11 inconclusive, ~45 would
-  # find a true zero difference equivalent with 80 % power (equivalence table, README)
-  seeds: {512: 48, 2048: 2}
+  # find a true zero difference equivalent with 80 % power (equivalence table, README).
+  # 64 since 2026-12-19: the 48 showed shell 1 alone raised by the adaptive timestep (x1.18,
+  # nu over shells 1-4 +0.16, both post hoc); seeds 49-64 are the replication, read alone
+  # and pooled (README)
+  seeds: {512: 64, 2048: 2}
   # a fixed dt = 1.75e-4 at N = 512: the adaptive timestep's value near the target (1.7-1.8e-4
   # in the logs), to tell whether it explains the adaptive arm's lower P (README)
   also_fixed: {512: [1.75e-4]}
