@@ -47,6 +47,7 @@ def test_bad_parameters_are_refused_before_running(tmp_path, capsys, setting, me
     status, err, out = run_cli(tmp_path, capsys, setting)
     assert status == 1
     assert message in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err, err  # one line, no stack
     assert_no_output(tmp_path)
 
 
