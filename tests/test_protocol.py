@@ -249,8 +249,8 @@ def test_the_dilute_structure_is_saved_along_the_compression(made):
 
 
 def test_a_rollback_restores_the_state_before_the_stage_bitwise():
-    """Snapshot, compress and run (atoms move, wrap, change ranks' order), restore: every
-    position, velocity, spin, history and the cell come back bit for bit."""
+    """Snapshot, compress and run (atoms move and wrap), restore: every position, velocity,
+    spin, history and the cell come back bit for bit (on one rank)."""
     from engine.lammps_system import deform_and_run, read_state, restore_snapshot, take_snapshot
     from engine_helpers import lammps_with, law, random_overlapping_state
 
