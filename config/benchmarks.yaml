@@ -105,8 +105,8 @@ timestep_control:
                           # model B's distance from nu = 0 at N = 1024 (0.25 [0.08, 0.41]): equivalence
                           # here would not protect that claim, and 16 pairs have little power for it
       C11_low_k: 0.25     # the ensembles' low-k C_ring_11, the same factor and reason
-      shell_power: 0.25   # each of the lowest shells alone (the issue's "C_ring_11 at the two
-                          # lowest shells"), the same factor; added 2026-12-19 after the 48 pairs
+      shell_power: 0.25   # each of the lowest shells alone (a stricter reading of the issue's
+                          # "C_ring_11 at the two lowest shells"), the same factor; added 2026-12-19 after the 48 pairs
                           # were made and compared (shell 1 then looked raised: README), so post hoc
 
 # One packing at the paper's scale with the fastest faithful settings: config/engine.yaml
