@@ -35,12 +35,14 @@ Run by rules/benchmarks.smk (``snakemake`` object).
 """
 
 import math
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 from scipy import integrate, special, stats
-from sweep_table import ensemble_numbers, load_records, mean_se, sample_low_k_power  # beside this script
+from sweep_table import ensemble_numbers, load_records, mean_se, record_spectrum  # beside this script
 
+from analysis.correlations import low_k_power
 from analysis.windows import FitWindows
 from formats.tables import write_csv
 
@@ -183,9 +185,11 @@ def equivalence_rows(records: list[dict], points: list[str], settings: dict, mar
     for point in points:
         ok = [r for r in records if r["folder"].name == point and r["status"] == "ok"]
         for r in ok:
-            r["low_k_power"] = sample_low_k_power(r, settings["low_k_shells"])
+            spectrum = record_spectrum(r)  # read once for the low-k power and each shell's
+            power = partial(low_k_power, spectrum.values, spectrum.k, spectrum.box_length)
+            r["low_k_power"] = power(settings["low_k_shells"])
             for shell in range(1, settings["low_k_shells"] + 1):
-                r[f"shell{shell}_power"] = sample_low_k_power(r, shell, shell)
+                r[f"shell{shell}_power"] = power(shell, shell)
         by_point[point] = {r["seed"]: r for r in ok}
         ensembles[point] = ensemble_numbers(ok, settings["low_k_shells"], settings["windows"], settings["confidence"])
         ensembles[point]["samples"] = len(ok)

@@ -39,7 +39,7 @@ import numpy as np
 from analysis.correlations import low_k_power
 from analysis.ensemble import ensemble_dataset, pooled_correlations
 from analysis.windows import FitWindows
-from formats.spectrum import read_spectrum, read_spectrum_file
+from formats.spectrum import Spectrum, read_spectrum, read_spectrum_file
 from formats.tables import save_figure, write_csv
 
 COLUMNS = [
@@ -101,11 +101,15 @@ def ensemble_numbers(records: list[dict], low_k_shells: int, windows: FitWindows
             "eta": a["eta"], "eta_low": a["eta_low"], "eta_high": a["eta_high"]}
 
 
-def sample_low_k_power(record: dict, last_shell: int, first_shell: int = 1) -> float:
-    """The low-k power (:func:`analysis.correlations.low_k_power`) of one record's spectrum
-    over shells ``first_shell``..``last_shell``."""
-    spectrum = read_spectrum(read_spectrum_file(record["folder"] / record["spectrum"]))
-    return low_k_power(spectrum.values, spectrum.k, spectrum.box_length, last_shell, first_shell)
+def record_spectrum(record: dict) -> Spectrum:
+    """One record's spectrum (:func:`formats.spectrum.read_spectrum`), read from its file."""
+    return read_spectrum(read_spectrum_file(record["folder"] / record["spectrum"]))
+
+
+def sample_low_k_power(record: dict, low_k_shells: int) -> float:
+    """The low-k power (:func:`analysis.correlations.low_k_power`) of one record's spectrum."""
+    spectrum = record_spectrum(record)
+    return low_k_power(spectrum.values, spectrum.k, spectrum.box_length, low_k_shells)
 
 
 def packing_wall_seconds(record: dict) -> float:

@@ -22,8 +22,15 @@ from pathlib import Path
 
 SOURCE_DIR = Path(__file__).resolve().parent / "plugin"
 PLUGIN_SOURCES = ("pair_hertz_mindlin_2d.cpp", "plugin_init.cpp")
-# every header of the folder: one added later is part of the build's and the workflow's hash
-PLUGIN_HEADERS = tuple(sorted(path.name for path in SOURCE_DIR.glob("*.h")))
+
+
+def plugin_headers(source_dir: Path = SOURCE_DIR) -> tuple[str, ...]:
+    """Every header of the plugin's folder, by name: one added later is part of the build's
+    and the workflow's hash."""
+    return tuple(sorted(path.name for path in source_dir.glob("*.h")))
+
+
+PLUGIN_HEADERS = plugin_headers()
 BUILD_DIR = SOURCE_DIR / "build"
 
 
@@ -70,9 +77,8 @@ def source_digest(source_dir: Path = SOURCE_DIR) -> str:
     """Hash of the plugin's C++ sources in ``source_dir`` (the sources and every header): a
     workflow parameter of every packing, so that editing the contact law reruns the
     packings it made."""
-    headers = tuple(sorted(path.name for path in source_dir.glob("*.h")))
     digest = hashlib.sha256()
-    for name in PLUGIN_SOURCES + headers:
+    for name in PLUGIN_SOURCES + plugin_headers(source_dir):
         digest.update((source_dir / name).read_bytes())
     return digest.hexdigest()[:16]
 
