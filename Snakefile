@@ -30,8 +30,9 @@ if not workflow.overwrite_configfiles:
 
 
 # `--config sizes=[128,256]` gives the items as strings: read them as the integers they spell
-if isinstance(config.get("sizes"), list):
-    config["sizes"] = [int(n) if isinstance(n, str) and n.strip().isdecimal() else n for n in config["sizes"]]
+for key in ("sizes", "samples"):
+    if isinstance(config.get(key), list):
+        config[key] = [int(n) if isinstance(n, str) and n.strip().isdecimal() else n for n in config[key]]
 # the figure roles the config itself sets (before the schema fills the defaults): each must
 # name a condition (rules/common.smk)
 USER_FIGURE_ROLES = dict(config["figures"]) if isinstance(config.get("figures"), dict) else {}

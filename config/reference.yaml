@@ -29,13 +29,13 @@ conditions:
   # issue's N = 4096 is beyond this run's budget (N = 2048 is its largest size)
   - {name: frictional_A_radius_weighted, mu: 1.0, model: A, protocol: standard, rolling: radius_weighted,
      sizes: [2048], samples: 8}
-sizes: [1024, 2048]
-samples: 16
+sizes: [1024, 2048, 16000]
+samples: [16, 16, 8]           # 8 at the paper's N = 16000: ~30 min of both cores each
 results: results/reference
 analysis:
   n_max: 48                     # k up to 2 pi 48 / L ~ 8 at N = 2048 (L ~ 38), past the first peak
   tolerance: 1.0e-12
-  nu_shells: [1, 6]             # k in [2 pi/L, ~1] at N = 2048 (L ~ 38): the paper's window scaled
+  nu_shells: [1, 16]            # k in [2 pi/L, ~1]: shells 1-16 at N = 16000 (L ~ 106, the paper's window),
   nu_k_max: 1.0                 # and at N = 1024 (L ~ 27) shells 1-4, shell-mean k <= 0.95: k <~ 1 at both (set before
                                 # any N = 1024 ensemble was seen); from the estimated L (6.006 shells at
                                 # 2048), so every condition of one N shares its shells

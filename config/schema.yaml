@@ -44,9 +44,11 @@ properties:
     uniqueItems: true
     items: {type: integer, minimum: 16, multipleOf: 2}
   samples:
-    description: packings per condition and size (seeds 1..samples)
-    type: integer
-    minimum: 2
+    description: "packings per condition and size (seeds 1..samples): one number for every size, or a list
+      with one per entry of sizes (fewer at a large N)"
+    oneOf:
+      - {type: integer, minimum: 2}
+      - {type: array, minItems: 1, items: {type: integer, minimum: 2}}
   mpi_ranks:
     description: MPI ranks for one packing (LAMMPS with MPICH's mpiexec)
     type: integer

@@ -260,7 +260,7 @@ rule bench_study_rules:
         rules_dir=f"{RESULTS}/benchmarks/rules",
         # this study's jobs only (the folder may hold files of earlier configurations)
         files=[f"{RESULTS}/benchmarks/rules/{job}/{c}/N{n}/seed{s}.tsv" for job in ("packing", "spectrum")
-               for c, n in condition_runs() for s in condition_seeds(c)]
+               for c, n in condition_runs() for s in condition_seeds(c, n)]
         + [f"{RESULTS}/benchmarks/rules/ensemble/{c}/N{n}.tsv" for c, n in condition_runs()]
         + [f"{RESULTS}/benchmarks/rules/structure/{c}/N{max(condition_sizes(c))}.tsv" for c in CONDITIONS]
         + [f"{RESULTS}/benchmarks/rules/tables/{t}.tsv" for t in ("packings_table", "exponents_table", "claims",

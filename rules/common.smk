@@ -32,10 +32,17 @@ def condition_sizes(condition):
     return sorted(int(n) for n in CONDITIONS[condition].get("sizes", SIZES))
 
 
-def condition_seeds(condition):
-    """The seeds of a condition's packings at each of its sizes: 1..samples (its own
-    `samples`, else the study's); conditions that share a seed share its start state."""
-    return list(range(1, int(CONDITIONS[condition].get("samples", config["samples"])) + 1))
+def study_samples(n):
+    """The study's packings per condition at N: `samples`, one number for every size or one
+    per entry of `sizes` (a large N afforded fewer samples)."""
+    samples = config["samples"]
+    return int(samples[SIZES.index(int(n))] if isinstance(samples, list) else samples)
+
+
+def condition_seeds(condition, n):
+    """The seeds of a condition's packings at N: 1..samples (its own `samples`, else the
+    study's at N); conditions that share a seed share its start state."""
+    return list(range(1, int(CONDITIONS[condition].get("samples", study_samples(n))) + 1))
 
 
 def condition_runs():
@@ -44,11 +51,11 @@ def condition_runs():
 
 
 def condition_packings(condition, n):
-    return [packing_path(condition, n, seed) for seed in condition_seeds(condition)]
+    return [packing_path(condition, n, seed) for seed in condition_seeds(condition, n)]
 
 
 def condition_spectra(condition, n):
-    return [spectrum_path(condition, n, seed) for seed in condition_seeds(condition)]
+    return [spectrum_path(condition, n, seed) for seed in condition_seeds(condition, n)]
 
 
 def missing_roles(names):
@@ -142,6 +149,9 @@ def check_conditions_and_roles():
         if condition not in CONDITIONS:
             raise ValueError(f"config figures.{role_name} = {condition!r} is not one of the conditions "
                              f"{sorted(CONDITIONS)}")
+    if isinstance(config["samples"], list) and len(config["samples"]) != len(SIZES):
+        raise ValueError(f"config samples: {len(config['samples'])} numbers for {len(SIZES)} sizes {SIZES} "
+                         "(one per size, in the order of sizes, or a single number)")
     for name, c in CONDITIONS.items():
         foreign = sorted(set(condition_sizes(name)) - set(SIZES))
         if foreign:
@@ -182,7 +192,7 @@ def check_no_orphan_spectra():
     """A spectrum whose packing is gone (removed to be made again) stops the workflow here,
     naming it: Snakemake does not remake a missing intermediate file whose consumers'
     inputs exist, so the spectrum would stand for a packing that no longer exists."""
-    orphans = [spectrum_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c)
+    orphans = [spectrum_path(c, n, s) for c, n in condition_runs() for s in condition_seeds(c, n)
                if os.path.exists(spectrum_path(c, n, s)) and not os.path.exists(packing_path(c, n, s))]
     if orphans:
         raise ValueError(f"{len(orphans)} spectrum file(s) without their packing, e.g. {orphans[0]}: delete them "

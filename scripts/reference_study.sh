@@ -2,22 +2,52 @@
 # The committed reference study (config/reference.yaml), run in the background across
 # sessions; started again it resumes (finished packings stand, a packing in flight
 # resumes from its checkpoint):
-#     nohup scripts/reference_study.sh [snakemake arguments, e.g. --cores 1 --nolock] \
-#         > reference_study.log 2>&1 &
-# The N = 1024 ensembles first (a first result within the run), then everything; the
-# finished packing files are committed every 10 minutes (scripts/commit_reference.sh), so
-# that a lost work tree loses only the packings in flight; when the study is complete, its
-# ensembles, structure files, tables and figures are committed with them.
+#     nohup scripts/reference_study.sh [STAGE] [snakemake arguments] > reference_study.log 2>&1 &
+# STAGE (default: all):
+#   all        every packing, ensemble, table and figure of the config, the N = 1024
+#              ensembles first (a first result within the run)
+#   N16000-1   frictional_A and frictionless at N = 16000, seeds alternating (A1, F1, A2, ...)
+#   N16000-2   switch and frictional_B at N = 16000, seeds alternating
+#   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
+#   finished (and committed) after ~30 min rather than two after ~1 h.
+# The finished packing files are committed every 10 minutes (scripts/commit_reference.sh),
+# so that a lost work tree loses only the packings in flight; when the whole study is
+# complete, its ensembles, structure files, tables and figures are committed with them.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+stage=all
+case "${1:-}" in
+  all|N16000-1|N16000-2) stage=$1; shift ;;
+  -*|"") ;;
+  *) echo "reference_study.sh: unknown stage '$1' (all, N16000-1, N16000-2)" >&2; exit 2 ;;
+esac
 scripts/commit_reference.sh 600 &
 committer=$!
 trap 'kill "$committer" 2>/dev/null || true' EXIT
+
+# one packing at a time on 2 ranks, in the order given: CONDITION... at N = 16000, seeds 1-8
+paper_scale_packings() {
+  local seed condition
+  for seed in 1 2 3 4 5 6 7 8; do
+    for condition in "$@"; do
+      # targets before --configfile: Snakemake's --configfile takes every argument after it
+      ./study.sh "results/reference/packings/${condition}/N16000/seed${seed}.nc" --cores 2 \
+        --config mpi_ranks=2 "${extra[@]}" --configfile config/reference.yaml \
+        || echo "$(date -u +%FT%TZ) ${condition} seed ${seed} failed: see its log under results/reference/logs/packing"
+    done
+  done
+  scripts/commit_reference.sh once
+}
+
+extra=("$@")
+case "$stage" in
+  N16000-1) paper_scale_packings frictional_A frictionless; exit 0 ;;
+  N16000-2) paper_scale_packings switch frictional_B; exit 0 ;;
+esac
 first=()
 for condition in frictional_A frictional_B frictionless switch; do
   first+=("results/reference/ensembles/${condition}/N1024.nc")
 done
-# targets before --configfile: Snakemake's --configfile takes every argument after it
 ./study.sh "${first[@]}" "$@" --configfile config/reference.yaml || true
 ./study.sh "$@" --configfile config/reference.yaml
 # reached only when the whole study succeeded (set -e): every ensemble, table and figure is

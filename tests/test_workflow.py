@@ -72,14 +72,15 @@ def test_dag_of_every_shipped_config_builds(project, config):
 
 
 def test_the_k_cap_gives_every_condition_of_one_n_the_same_shells(project):
-    """config/reference.yaml's nu_k_max = 1: shells 1-4 at N = 1024 and 1-6 at N = 2048 (on
-    the estimated cell side), the same for every condition, whose cells differ by ~3 %."""
+    """config/reference.yaml's nu_k_max = 1: shells 1-4 at N = 1024, 1-6 at N = 2048 and 1-16
+    at N = 16000 (on the estimated cell side), the same for every condition, whose cells
+    differ by ~3 %."""
     result = snakemake(project, "-n", "-p", "--configfile", "config/reference.yaml")
     shells = {}
     for match in re.finditer(r"--out \S+/ensembles/(\w+)/N(\d+)\.nc --nu-shells (\d+) (\d+) ", result.stdout):
         condition, n, lo, hi = match.groups()
         shells.setdefault(int(n), set()).add((int(lo), int(hi)))
-    assert shells == {1024: {(1, 4)}, 2048: {(1, 6)}}
+    assert shells == {1024: {(1, 4)}, 2048: {(1, 6)}, 16000: {(1, 16)}}
 
 
 def test_the_committed_reference_packings_are_not_made_again(project):
@@ -88,8 +89,10 @@ def test_the_committed_reference_packings_are_not_made_again(project):
     once the run is complete, none), so redrawing the reference never reruns a simulation."""
     committed = sorted((ROOT / "results" / "reference" / "packings").glob("*/N*/seed*.nc"))
     study = yaml.safe_load((project / "config" / "reference.yaml").read_text())
-    planned = sum(len(c.get("sizes", study["sizes"])) * c.get("samples", study["samples"])
-                  for c in study["conditions"])
+    samples = study["samples"]
+    at_size = dict(zip(study["sizes"], samples)) if isinstance(samples, list) else dict.fromkeys(study["sizes"],
+                                                                                                  samples)
+    planned = sum(c.get("samples", at_size[n]) for c in study["conditions"] for n in c.get("sizes", study["sizes"]))
     reference = project / "results" / "reference"
     reference.mkdir(parents=True)
     (reference / "packings").symlink_to(ROOT / "results" / "reference" / "packings")
@@ -308,6 +311,7 @@ def test_bad_config_fails_before_any_job(project, change, key):
     ("conditions: [{name: x, mu: 1, model: A, protocol: standard}, {name: x, mu: 0, model: A, protocol: standard}]",
      "config conditions: the name 'x' is given to more than one condition"),
     ("figures: {frictional: frictionalA}", "config figures.frictional = 'frictionalA' is not one of the conditions"),
+    ("samples: [2, 3]", "config samples: 2 numbers for 1 sizes [64] (one per size"),
 ])
 def test_a_config_the_schema_cannot_judge_fails_before_any_job_naming_the_key(project, change, message):
     bad = project / "bad.yaml"
@@ -365,6 +369,15 @@ def test_sizes_on_the_command_line_are_read_as_integers(project):
     """Snakemake hands `--config sizes=[64,128]` over as strings; the workflow reads them as N."""
     result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--config", "sizes=[64,128]")
     assert "results/packings/frictional_A/N128/seed1.nc" in result.stdout
+
+
+def test_samples_may_be_given_per_size(project):
+    """`samples: [3, 2]` beside `sizes: [32, 64]`: seeds 1-3 at N = 32 and 1-2 at N = 64 for
+    every condition without samples of its own (given on the command line, as strings)."""
+    result = snakemake(project, "-n", "--configfile", "config/ci.yaml", "--config", "sizes=[32,64]",
+                       "samples=[3,2]")
+    packings = set(re.findall(r"results/packings/frictional_A/N(\d+)/seed(\d+)\.nc", result.stdout))
+    assert packings == {("32", "1"), ("32", "2"), ("32", "3"), ("64", "1"), ("64", "2")}
 
 
 def dry_run_with_edit(project: Path, path: Path, edit) -> subprocess.CompletedProcess:
