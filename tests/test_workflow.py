@@ -89,9 +89,8 @@ def test_the_committed_reference_packings_are_not_made_again(project):
     once the run is complete, none), so redrawing the reference never reruns a simulation."""
     committed = sorted((ROOT / "results" / "reference" / "packings").glob("*/N*/seed*.nc"))
     study = yaml.safe_load((project / "config" / "reference.yaml").read_text())
-    samples = study["samples"]
-    at_size = dict(zip(study["sizes"], samples)) if isinstance(samples, list) else dict.fromkeys(study["sizes"],
-                                                                                                  samples)
+    samples = study["samples"] if isinstance(study["samples"], list) else [study["samples"]] * len(study["sizes"])
+    at_size = dict(zip(study["sizes"], samples, strict=True))
     planned = sum(c.get("samples", at_size[n]) for c in study["conditions"] for n in c.get("sizes", study["sizes"]))
     reference = project / "results" / "reference"
     reference.mkdir(parents=True)
