@@ -10,15 +10,17 @@ from pathlib import Path
 from formats.netcdf import check_output_path
 
 
-def run_reporting_bad_input(step: Callable[[], None]) -> int:
-    """Run ``step``: a ValueError or OSError (bad input, an unwritable output) prints one
-    line ``error: ...`` and gives exit status 1; anything else is a bug and propagates
-    with its traceback; 0 on success."""
+def run_and_report(out: Path, step: Callable[[], str]) -> int:
+    """Run ``step``, which writes ``out`` and returns a summary of it, printed as
+    ``wrote OUT: SUMMARY``.  A ValueError or OSError (bad input, an unwritable output)
+    prints one line ``error: ...`` and gives exit status 1; anything else is a bug and
+    propagates with its traceback; 0 on success."""
     try:
-        step()
+        summary = step()
     except (ValueError, OSError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 1
+    print(f"wrote {out}: {summary}")
     return 0
 
 

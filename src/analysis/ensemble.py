@@ -55,7 +55,7 @@ from formats.ensemble import ensemble_file_dataset
 from formats.netcdf import netcdf_global_attributes, write_atomically
 from formats.spectrum import COMPONENTS, complex_values, read_spectrum_file
 
-from .cli import increasing_range, refuse, run_reporting_bad_input, writable_output
+from .cli import increasing_range, refuse, run_and_report, writable_output
 from .correlations import CorrelationMatrices, block_average, correlation_matrices
 from .fits import Exponent, bootstrap_exponent, expanded_tail, grid_model_exponent, log_slope, percentile_interval
 from .spectrum_file import stale_spectra
@@ -248,7 +248,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     refuse(parser, argument_problems(args))
 
-    def step() -> None:
+    def step() -> str:
         if args.packings is not None and (stale := stale_spectra(args.spectra, args.packings)):
             raise ValueError("stale spectra (delete them and run again): " + "; ".join(stale))
         spectra = [read_spectrum_file(path) for path in args.spectra]
@@ -273,11 +273,10 @@ def main(argv: list[str] | None = None) -> int:
                   file=sys.stderr)
         write_atomically(result, args.out)
         a = result.attrs
-        print(f"wrote {args.out}: {a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "
-              f"eta = {a['eta']:.3f} [{a['eta_low']:.3f}, {a['eta_high']:.3f}], "
-              f"torque alpha = {a['torque_alpha']:.3f}")
+        return (f"{a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "
+                f"eta = {a['eta']:.3f} [{a['eta_low']:.3f}, {a['eta_high']:.3f}], torque alpha = {a['torque_alpha']:.3f}")
 
-    return run_reporting_bad_input(step)
+    return run_and_report(args.out, step)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ from formats.packing import read_packing
 from formats.spectrum import Spectrum, read_spectrum_file, spectrum_dataset
 
 from .balance import balance_residuals
-from .cli import refuse, run_reporting_bad_input, writable_output
+from .cli import refuse, run_and_report, writable_output
 from .network import network_from_dataset
 from .spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
 
@@ -91,14 +91,14 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"packing {args.packing}: no such file")
     refuse(parser, writable_output("out", args.out))  # before the spectrum is computed
 
-    def step() -> None:
+    def step() -> str:
         start = time.perf_counter()
         ds = make_spectrum_file(args.packing, args.out, args.n_max, args.tolerance, args.method)
-        print(f"wrote {args.out}: n_max = {args.n_max}, divergence residual {ds.attrs['divergence_residual']:.2g}, "
-              f"radial residuals {ds.attrs['radial_12_residual']:.2g} {ds.attrs['radial_34_residual']:.2g}, "
-              f"{time.perf_counter() - start:.2f} s")
+        return (f"n_max = {args.n_max}, divergence residual {ds.attrs['divergence_residual']:.2g}, radial residuals "
+                f"{ds.attrs['radial_12_residual']:.2g} {ds.attrs['radial_34_residual']:.2g}, "
+                f"{time.perf_counter() - start:.2f} s")
 
-    return run_reporting_bad_input(step)
+    return run_and_report(args.out, step)
 
 
 if __name__ == "__main__":

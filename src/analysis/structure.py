@@ -39,7 +39,7 @@ from formats.netcdf import netcdf_global_attributes, write_atomically
 from formats.packing import read_packing, read_structure
 from formats.structure import structure_file_dataset
 
-from .cli import refuse, run_reporting_bad_input, writable_output
+from .cli import refuse, run_and_report, writable_output
 from .correlations import shell_index
 
 JAMMED = "jammed"  # the label of the final packing among the states
@@ -175,13 +175,13 @@ def main(argv: list[str] | None = None) -> int:
         problems.append(f"--gap {args.gap:g}: must be >= 0")
     refuse(parser, problems or writable_output("--out", args.out))  # the output folder made only if all is well
 
-    def step() -> None:
+    def step() -> str:
         result = structure_dataset([(str(path), read_packing(path)) for path in args.packings], args.n_shell,
                                    args.gap)
         write_atomically(result, args.out)
-        print(f"wrote {args.out}: {result.sizes['seed']} packings, states {list(result['state'].values)}")
+        return f"{result.sizes['seed']} packings, states {list(result['state'].values)}"
 
-    return run_reporting_bad_input(step)
+    return run_and_report(args.out, step)
 
 
 if __name__ == "__main__":

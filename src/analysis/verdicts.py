@@ -76,6 +76,14 @@ def _equivalence(low: float, high: float, centre: float, margin: float) -> str:
     return UNDECIDED
 
 
+def _equivalence_verdict(claim: str, statistic: str, test: str, interval: tuple[float, float], centre: float,
+                         margin: float, reasons: dict[str, str]) -> Verdict:
+    """The verdict of the equivalence test of ``interval`` against centre +- margin
+    (:func:`_equivalence`), with the reason that ``reasons`` gives for its outcome."""
+    outcome = _equivalence(*interval, centre, margin)
+    return Verdict(claim, statistic, test, outcome, reasons[outcome])
+
+
 def exponent_near(attrs: dict, name: str, symbol: str, expected: float, claim: str) -> Verdict:
     """The exponent ``name`` is ``expected``: an equivalence test with the margin
     SMALLEST_ANOMALY.  Supported where the interval lies within expected +- margin (it
@@ -90,11 +98,10 @@ def exponent_near(attrs: dict, name: str, symbol: str, expected: float, claim: s
     if np.isnan(low) or np.isnan(high):
         return Verdict(claim, statistic, test, UNDECIDED, "no bootstrap interval")
     # an open end (a grid fit at its bound, +-inf) is never inside and may be outside
-    outcome = _equivalence(low, high, expected, SMALLEST_ANOMALY)
-    reason = {SUPPORTED: f"the interval excludes any departure from {expected:g} of {SMALLEST_ANOMALY:g} or more",
-              CONTRADICTED: f"the interval excludes every value within {SMALLEST_ANOMALY:g} of {expected:g}",
-              UNDECIDED: f"the interval holds values both within and beyond {SMALLEST_ANOMALY:g} of {expected:g}"}
-    return Verdict(claim, statistic, test, outcome, reason[outcome])
+    return _equivalence_verdict(claim, statistic, test, (low, high), expected, SMALLEST_ANOMALY, {
+        SUPPORTED: f"the interval excludes any departure from {expected:g} of {SMALLEST_ANOMALY:g} or more",
+        CONTRADICTED: f"the interval excludes every value within {SMALLEST_ANOMALY:g} of {expected:g}",
+        UNDECIDED: f"the interval holds values both within and beyond {SMALLEST_ANOMALY:g} of {expected:g}"})
 
 
 def positive_exponent(attrs: dict, name: str, symbol: str, claim: str) -> Verdict:
@@ -166,12 +173,11 @@ def convention_insensitive(contrast: tuple[float, float, float, int], claim: str
         return Verdict(claim, statistic, test, UNDECIDED, "no finite bootstrap interval")
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    outcome = _equivalence(low, high, 0.0, margin)
     small = " (a small change is significant)" if low > 0 or high < 0 else ""
-    reason = {SUPPORTED: f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}",
-              CONTRADICTED: f"the interval excludes every change smaller than {margin:g}: the convention changes ν",
-              UNDECIDED: f"the interval holds changes both below and above {margin:g}"}
-    return Verdict(claim, statistic, test, outcome, reason[outcome])
+    return _equivalence_verdict(claim, statistic, test, (low, high), 0.0, margin, {
+        SUPPORTED: f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}",
+        CONTRADICTED: f"the interval excludes every change smaller than {margin:g}: the convention changes ν",
+        UNDECIDED: f"the interval holds changes both below and above {margin:g}"})
 
 
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float, samples: int) -> Verdict:

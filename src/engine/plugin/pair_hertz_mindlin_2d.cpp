@@ -183,6 +183,20 @@ double PairHertzMindlin2D::init_one(int, int)
   return 2.0 * all;
 }
 
+// Call visit(ii, i, jj, j) for every pair (i, j) of the neighbour list; ii and jj are its
+// positions in the list, so the pair's slot in pair_tangential_ is first_[ii] + jj.
+template <class Visit> void PairHertzMindlin2D::for_each_listed_pair(Visit visit) const
+{
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) visit(ii, i, jj, jlist[jj] & NEIGHMASK);
+  }
+}
+
 void PairHertzMindlin2D::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -202,74 +216,65 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
   char *pair_touch = pair_touch_.data();
 
   double ncontact = 0.0, nslide = 0.0;
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    double *tangential_i = pair_tangential + first_[ii];
-    char *touch_i = pair_touch + first_[ii];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
-      const double rsq = dx * dx + dy * dy;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) {    // not in contact: Dt restarts at 0 (NaN falls through, flagged below)
-        if (update_history) {
-          tangential_i[jj] = 0.0;
-          touch_i[jj] = 0;
-        }
-        continue;
-      }
-      // Every quantity below is exactly antisymmetric or symmetric under i <-> j in
-      // floating point, so the two ranks that share a contact compute the same bits.
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const double nx = dx * rinv, ny = dy * rinv;    // n_ij = r_ij / |r_ij|
-      const double tx = -ny, ty = nx;           // t_ij = n_ij rotated by +pi/2
-      const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1];
-      const hm2d::ContactState state{r,       radius[i],   radius[j],   vx * nx + vy * ny,
-                                     vx * tx + vy * ty, omega[i][2], omega[j][2], tangential_i[jj]};
-      const hm2d::Contact c = hm2d::evaluate_contact(law_, state, dt, update_history);
-      const double fn = c.normal_force, fs = c.tangential_force;
-
-      if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
-
+  for_each_listed_pair([&](int ii, int i, int jj, int j) {
+    double &tangential = pair_tangential[first_[ii] + jj];    // this pair's history, Eq. (rotation)
+    char &touch = pair_touch[first_[ii] + jj];
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+    const double rsq = dx * dx + dy * dy;
+    const double radsum = radius[i] + radius[j];
+    if (rsq >= radsum * radsum) {    // not in contact: Dt restarts at 0 (NaN falls through, flagged below)
       if (update_history) {
-        tangential_i[jj] = c.tangential_displacement;
-        touch_i[jj] = 1;
+        tangential = 0.0;
+        touch = 0;
       }
-
-      const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // F_ij, force on i from j
-      const double tau_i = -c.lever_i * fs, tau_j = -c.lever_j * fs;    // Eq. (total)
-      {
-        f[i][0] += fx;
-        f[i][1] += fy;
-        torque[i][2] += tau_i;
-      }
-      if (j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        torque[j][2] += tau_j;
-      }
-
-      if (check_now) {    // contact frequencies for the timestep check
-        const double omega2 = hm2d::contact_frequency_squared(law_, c, r, radius[i], radius[j], rmass[i], rmass[j]);
-        local_max_omega2_ = MAX(local_max_omega2_, omega2);
-        local_max_overlap_ = MAX(local_max_overlap_, c.overlap / MIN(radius[i], radius[j]));
-      }
-      const double weight = (j < nlocal) ? 1.0 : 0.5;
-      ncontact += weight;
-      if (c.sliding && law_.mu > 0.0) nslide += weight;
-
-      if (evflag) {
-        const double evdwl = eflag ? hm2d::contact_energy(law_, c) : 0.0;
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, 0.0, dx, dy, 0.0);
-      }
+      return;
     }
-  }
+    // Every quantity below is exactly antisymmetric or symmetric under i <-> j in
+    // floating point, so the two ranks that share a contact compute the same bits.
+    const double r = std::sqrt(rsq);
+    const double rinv = 1.0 / r;
+    const double nx = dx * rinv, ny = dy * rinv;    // n_ij = r_ij / |r_ij|
+    const double tx = -ny, ty = nx;           // t_ij = n_ij rotated by +pi/2
+    const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1];
+    const hm2d::ContactState state{r,       radius[i],   radius[j],   vx * nx + vy * ny,
+                                   vx * tx + vy * ty, omega[i][2], omega[j][2], tangential};
+    const hm2d::Contact c = hm2d::evaluate_contact(law_, state, dt, update_history);
+    const double fn = c.normal_force, fs = c.tangential_force;
+
+    if (!std::isfinite(fn) || !std::isfinite(fs)) local_nonfinite_ = 1;
+
+    if (update_history) {
+      tangential = c.tangential_displacement;
+      touch = 1;
+    }
+
+    const double fx = fn * nx + fs * tx, fy = fn * ny + fs * ty;    // F_ij, force on i from j
+    const double tau_i = -c.lever_i * fs, tau_j = -c.lever_j * fs;    // Eq. (total)
+    {
+      f[i][0] += fx;
+      f[i][1] += fy;
+      torque[i][2] += tau_i;
+    }
+    if (j < nlocal) {
+      f[j][0] -= fx;
+      f[j][1] -= fy;
+      torque[j][2] += tau_j;
+    }
+
+    if (check_now) {    // contact frequencies for the timestep check
+      const double omega2 = hm2d::contact_frequency_squared(law_, c, r, radius[i], radius[j], rmass[i], rmass[j]);
+      local_max_omega2_ = MAX(local_max_omega2_, omega2);
+      local_max_overlap_ = MAX(local_max_overlap_, c.overlap / MIN(radius[i], radius[j]));
+    }
+    const double weight = (j < nlocal) ? 1.0 : 0.5;
+    ncontact += weight;
+    if (c.sliding && law_.mu > 0.0) nslide += weight;
+
+    if (evflag) {
+      const double evdwl = eflag ? hm2d::contact_energy(law_, c) : 0.0;
+      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, 0.0, dx, dy, 0.0);
+    }
+  });
 
   extra_[0] = ncontact;
   extra_[1] = nslide;
@@ -282,27 +287,21 @@ void PairHertzMindlin2D::compute(int eflag, int vflag)
 void PairHertzMindlin2D::history_from_atoms()
 {
   const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
   const tagint *tag = atom->tag;
   double **partner = atom->darray[idx_partner_];
   double **tangential = atom->darray[idx_tangential_];
   first_.resize(inum + 1);
   first_[0] = 0;
-  for (int ii = 0; ii < inum; ii++) first_[ii + 1] = first_[ii] + numneigh[ilist[ii]];
+  for (int ii = 0; ii < inum; ii++) first_[ii + 1] = first_[ii] + list->numneigh[list->ilist[ii]];
   pair_tangential_.assign(first_[inum], 0.0);
   pair_touch_.assign(first_[inum], 0);
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int k = find_slot(partner[i], (double) tag[jlist[jj] & NEIGHMASK]);
-      if (k >= 0) {
-        pair_tangential_[first_[ii] + jj] = tangential[i][k];
-        pair_touch_[first_[ii] + jj] = 1;
-      }
+  for_each_listed_pair([&](int ii, int i, int jj, int j) {
+    const int k = find_slot(partner[i], (double) tag[j]);
+    if (k >= 0) {
+      pair_tangential_[first_[ii] + jj] = tangential[i][k];
+      pair_touch_[first_[ii] + jj] = 1;
     }
-  }
+  });
   list_synced_ = true;
 }
 
@@ -312,31 +311,23 @@ void PairHertzMindlin2D::history_to_atoms()
 {
   if (!list_synced_ || list == nullptr) return;
   const int nlocal = atom->nlocal;
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
   const tagint *tag = atom->tag;
   double **partner = atom->darray[idx_partner_];
   double **tangential = atom->darray[idx_tangential_];
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < MAXC; k++) partner[i][k] = tangential[i][k] = 0.0;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      if (!pair_touch_[first_[ii] + jj]) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      const double value = pair_tangential_[first_[ii] + jj];
-      const int ends[2] = {i, j};
-      for (int e = 0; e < 2; e++) {
-        const int g = ends[e];
-        if (g >= nlocal) continue;
-        const int k = new_slot(partner[g], tangential[g], (double) tag[ends[1 - e]]);
-        if (k < 0) error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXC);
-        tangential[g][k] = value;
-      }
+  for_each_listed_pair([&](int ii, int i, int jj, int j) {
+    if (!pair_touch_[first_[ii] + jj]) return;
+    const double value = pair_tangential_[first_[ii] + jj];
+    const int ends[2] = {i, j};
+    for (int e = 0; e < 2; e++) {
+      const int g = ends[e];
+      if (g >= nlocal) continue;
+      const int k = new_slot(partner[g], tangential[g], (double) tag[ends[1 - e]]);
+      if (k < 0) error->one(FLERR, "hertz/mindlin/2d: grain {} has more than {} contacts", tag[g], MAXC);
+      tangential[g][k] = value;
     }
-  }
+  });
 }
 
 FixHM2DHistory::FixHM2DHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)

@@ -73,6 +73,7 @@ class PairHertzMindlin2D : public Pair {
   void allocate();
   void locate_history();
   void history_from_atoms();
+  template <class Visit> void for_each_listed_pair(Visit visit) const;
   void stability_check();
 };
 
