@@ -146,6 +146,7 @@ def run_simulate_on_two_ranks(out: Path) -> None:
                    check=True, timeout=300, cwd=TESTS)
 
 
+@pytest.mark.slow  # MPI ranks in subprocesses
 def test_two_ranks_are_deterministic_bitwise(tmp_path):
     run_simulate_on_two_ranks(tmp_path / "first.nc")
     run_simulate_on_two_ranks(tmp_path / "second.nc")

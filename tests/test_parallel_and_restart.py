@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from engine.cell import PeriodicCell
 from engine.checkpoint import Checkpoint
@@ -44,6 +45,7 @@ def shear_by_pair(result: dict) -> dict[tuple[int, int], float]:
             for i in range(len(result["partners"])) for k, p in enumerate(result["partners"][i]) if p > 0}
 
 
+@pytest.mark.slow  # MPI ranks in subprocesses
 def test_one_rank_and_two_ranks_give_the_same_forces(tmp_path):
     one = run_on_ranks(1, tmp_path / "one.npz")
     two = run_on_ranks(2, tmp_path / "two.npz")
@@ -86,6 +88,7 @@ def test_restart_file_continues_identically(tmp_path):
     assert np.max(np.abs(resumed[1][1] - straight[1][1])) < 1e-11 * np.max(np.abs(straight[1][1]))
 
 
+@pytest.mark.slow  # MPI ranks in subprocesses
 def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
     out, ckpt = tmp_path / "packing.nc", tmp_path / "ckpt"
     command = [sys.executable, "-m", "engine.simulate", "--n-particles", "64", "--seed", "5", "--out", str(out),

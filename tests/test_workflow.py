@@ -390,6 +390,7 @@ def dry_run_with_edit(project: Path, path: Path, edit) -> subprocess.CompletedPr
         path.write_text(original)
 
 
+@pytest.mark.slow  # end to end: every job of a tiny study
 def test_ci_study_end_to_end(project):
     snakemake(project, "--configfile", "config/ci.yaml")
     for path in OUTPUTS:
@@ -441,6 +442,7 @@ def test_ci_study_end_to_end(project):
     assert "Params have changed" in edited.stdout + edited.stderr
 
 
+@pytest.mark.slow  # end to end: every job of a tiny study
 def test_tiny_benchmark_target_end_to_end(project):
     """Every benchmark table of config/benchmarks_ci.yaml, after the ci study (its packings are reused)."""
     snakemake(project, "benchmarks", "--configfile", "config/ci.yaml", "--config",
