@@ -9,7 +9,7 @@ the largest grain speed, the kinetic energy and the pressure.
 A stable equilibrium forgets the kick (the residual and the energy decay); an unstable
 one amplifies it into a self-sustained oscillation.  The tangential force of Eq. (forces)
 is not the gradient of an energy (k_t grows with the overlap), so a packing balanced at
-one damping may be unstable at a smaller one (README, Final relaxation).
+one damping may be unstable at a smaller one (docs/notes/final-relaxation.md).
 
     python benchmarks/damping_stability.py packing.nc --damping 1 --kick 1e-6 --time 60 --chunk 5
 """

@@ -1,6 +1,6 @@
 """results/benchmarks/paper_scale.csv: the cost and state of one packing at the paper's
-scale (rule bench_paper_scale_packing), against the goal of issue 9 (a paper-faithful
-N = 16000 packing in <= 1 hour on this 2-core machine).
+scale (rule bench_paper_scale_packing), against the goal of a paper-faithful
+N = 16000 packing in <= 1 hour on this 2-core machine.
 
 Wall time is the engine's own, summed over resumes from checkpoints (attribute
 ``wall_seconds``); MD steps, cycles and rollbacks come from the protocol trace.

@@ -30,7 +30,7 @@ schedule:
   default_fixed: {engine: {relaxation: fixed, relaxation_time: 5.0}}
   rate_5e-2_adaptive: {engine: {strain_rate: 5.0e-2}}
 
-# Rate convergence (issue 11): the paper's protocol (config/engine.yaml alone, not the
+# Rate convergence: the paper's protocol (config/engine.yaml alone, not the
 # study's engine section) at the paper's rate (reference) and up to 100x faster, mu = 1
 # and mu = 0, and the added damping at two values, at N = 1024 where the lowest shells
 # reach wavelengths of ~27 diameters: cost, phi_J, phi, z, sliding fraction, low-k
@@ -72,24 +72,23 @@ rate:
 # machine beside the reference study).
 timestep_control:
   sizes: [512, 2048]
-  # 48 at N = 512 since 2026-12-18: 16 pairs left the low-k C_ring_11 inconclusive, ~45 would
-  # find a true zero difference equivalent with 80 % power (equivalence table, README).
-  # 64 since 2026-12-19: the 48 showed shell 1 alone raised by the adaptive timestep (x1.18,
-  # nu over shells 1-4 +0.16, both post hoc); seeds 49-64 are the replication, read alone
-  # and pooled (README)
+  # 64 at N = 512: 16 pairs left the low-k C_ring_11 inconclusive and ~45 would find a true
+  # zero difference equivalent with 80 % power, so 48 were run; those showed shell 1 alone
+  # raised by the adaptive timestep (x1.18, nu over shells 1-4 +0.16, both post hoc), and
+  # seeds 49-64 are the replication, read alone and pooled (docs/notes/timestep-control.md)
   seeds: {512: 64, 2048: 2}
   # a fixed dt = 1.75e-4 at N = 512: the adaptive timestep's value near the target (1.7-1.8e-4
-  # in the logs), to tell whether it explains the adaptive arm's lower P (README)
+  # in the logs), to tell whether it explains a lower P of the adaptive arm
   also_fixed: {512: [1.75e-4]}
-  also_fixed_seeds: 16   # the diagnostic arm: its 16 answered its question (README)
+  also_fixed_seeds: 16   # the diagnostic arm: 16 answer its question (equivalent in phi_J, z, P)
   fixed_timestep: 1.0e-4
   engine: {strain_rate: 5.0e-4, stage_strain: 5.0e-3}
   # Equivalence (benchmarks/equivalence_table.py -> equivalence_timestep_control_N{n}.csv,
   # sizes with >= 3 seeds): each point against each earlier one, two one-sided tests at
   # alpha each side (the 1 - 2 alpha interval of the difference inside +-margin).  Margins
-  # declared on 2026-12-18 while the three arms at N = 512 ran again, before any comparison
-  # of them was made, but with the earlier run's estimates known (README: P -0.16 +- 0.06,
-  # low-k power +0.15 +- 0.12, a mean of ratios since found biased).  Reasons, with the
+  # declared while the three arms at N = 512 ran, before any comparison of them was made, but
+  # with an earlier engine's estimates known (P -0.16 +- 0.06, low-k power +0.15 +- 0.12, a
+  # mean of ratios, biased upwards).  Reasons, with the
   # reference at N = 1024 (phi_J 0.793 at mu = 1 against 0.841 at mu = 0, z 2.75 against 3.92):
   equivalence:
     alpha: 0.05
@@ -105,14 +104,14 @@ timestep_control:
                           # model B's distance from nu = 0 at N = 1024 (0.25 [0.08, 0.41]): equivalence
                           # here would not protect that claim, and 16 pairs have little power for it
       C11_low_k: 0.25     # the ensembles' low-k C_ring_11, the same factor and reason
-      shell_power: 0.25   # each of the lowest shells alone (a stricter reading of the issue's
-                          # "C_ring_11 at the two lowest shells"), the same factor; added 2026-12-19 after the 48 pairs
-                          # were made and compared (shell 1 then looked raised: README), so post hoc
+      shell_power: 0.25   # each of the lowest shells alone (a stricter reading of "C_ring_11 at
+                          # the two lowest shells"), the same factor; declared after the first 48 pairs had been seen
+                          # were made and compared (shell 1 then looked raised), so post hoc
 
 # One packing at the paper's scale with the fastest faithful settings: config/engine.yaml
 # alone (the paper's rate and stage strain from its dilute phi = 0.30, adaptive
 # relaxations and timestep; not the study's engine section), on MPI ranks, timed; it resumes from its checkpoint, and its wall time adds up over resumes.
-# Goal (issue 9): <= 1 hour on this 2-core machine.
+# Goal: a paper-faithful N = 16000 packing in <= 1 hour on this 2-core machine.
 paper_scale: {n: 16000, seed: 1, ranks: 2, goal_seconds: 3600, engine: {}}
 
 # Equilibrium tolerance (final_force_tolerance: max |F_i| / mean contact force, and the

@@ -1,10 +1,13 @@
-# Spectra (per packing) and ensembles (per condition and size), via src/analysis.
+# Spectra (per packing) and ensembles (per condition and size), via src/analysis.  Each
+# depends on the library code its module imports (analysis_code), so an edit of it remakes
+# them (cheap beside the packings, which an edit of the engine's Python does not rerun).
 
 
 rule spectrum:
     """The Hardy stress spectrum of one packing, Eq. (hardy), and its balance residuals."""
     input:
-        packing_path("{condition}", "{n}", "{seed}"),
+        packing=packing_path("{condition}", "{n}", "{seed}"),
+        code=analysis_code("spectrum_file"),
     output:
         spectrum_path("{condition}", "{n}", "{seed}"),
     params:
@@ -17,7 +20,7 @@ rule spectrum:
     conda:
         STUDY_ENV
     shell:
-        "python -m analysis.spectrum_file {input} {output} --n-max {params.n_max} "
+        "python -m analysis.spectrum_file {input.packing} {output} --n-max {params.n_max} "
         "--tolerance {params.tolerance} > {log} 2>&1"
 
 
@@ -28,6 +31,7 @@ rule ensemble:
         # the packings too, checked against the spectra's record of them: Snakemake does not
         # remake a removed packing whose spectrum is still there, so that spectrum would stand
         packings=lambda w: condition_packings(w.condition, w.n),
+        code=analysis_code("ensemble"),
     output:
         ensemble_path("{condition}", "{n}"),
     params:

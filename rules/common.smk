@@ -293,6 +293,12 @@ def figure_code(figure):
     return imported_code(Path(workflow.basedir) / "src" / "analysis" / "figures" / f"{figure}.py")
 
 
+def analysis_code(module):
+    """src/analysis/{module}.py and every module of src/analysis and src/formats it imports:
+    editing any of them remakes the spectra or ensembles that module writes."""
+    return imported_code(Path(workflow.basedir) / "src" / "analysis" / f"{module}.py")
+
+
 def table_code(script):
     """scripts/{script}.py's modules of src/analysis and src/formats (a table's contents and
     verdicts): editing analysis.verdicts remakes claims.md, and only the tables that use it."""

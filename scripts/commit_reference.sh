@@ -31,7 +31,7 @@ while true; do
       keep_copy "$file" "$copies/$point_dir"
     done
   done
-  # the N = 16000 timing (issue 9): its table is the record (the packing is not kept)
+  # the N = 16000 timing: its table is the record (the packing is not kept)
   if [ -e results/benchmarks/paper_scale.csv ]; then
     keep_copy results/benchmarks/paper_scale.csv "$copies"
   fi

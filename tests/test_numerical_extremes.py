@@ -39,7 +39,7 @@ def assert_valid_packing(ds, params) -> None:
     (["mu=10", "model=B"], 64),
     (["target_pressure=1000"], 64),        # overlaps ~20 times those at P = 10, still legal
     (["target_pressure=1"], 64),
-    ([], 50),                              # the smallest system of the issue
+    ([], 50),                              # a system smaller than any study's
 ], ids=["mu10_A", "mu10_B", "P1000", "P1", "N50"])
 def test_extreme_legal_inputs_give_valid_packings(tmp_path, settings, n):
     params = parameters_from_args(FAST, settings)

@@ -28,7 +28,7 @@ FAST = Path(__file__).with_name("fast_engine.yaml")
 
 def shaken_packing(tmp_path) -> DiskState:
     out = tmp_path / "packing.nc"
-    # seed 2 (measured with the engine of 2026-12-15: largest relative force difference
+    # seed 2 (measured: largest relative force difference
     # <= 5.2e-9 over the trajectory): in other seeds' packings a contact crosses the Coulomb
     # threshold, where the two codes' roundings of |F_t| > mu F_n part ways (seed 1: 1.0e-8
     # at the end; seed 3: 3e-7). The packing depends on the protocol, so a change there can

@@ -1,10 +1,10 @@
 """Every packing committed under results/reference/ is a valid packing of the paper's
-protocol (issue 11): force and torque balance within the engine's final tolerance
+protocol: force and torque balance within the engine's final tolerance
 (1e-8), the Coulomb bound on every contact, compression only, a final relaxation
 (analysis.packing_checks).  One test per committed file; none while none is committed.
 And the packings of the largest N (the claims' ensembles) come from one engine, the
 current one: their rollback rows record the restored state (the N = 1024 set was made
-before the monitor fix of 2026-12-15; README)."""
+by an engine that did not; docs/reference-study.md)."""
 
 from __future__ import annotations
 

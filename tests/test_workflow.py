@@ -85,8 +85,8 @@ def test_the_k_cap_gives_every_condition_of_one_n_the_same_shells(project):
 
 def test_the_committed_reference_packings_are_not_made_again(project):
     """results/reference/packings as committed: a dry run of config/reference.yaml lists a
-    packing job for each packing not yet committed and for none of the others (issue 11:
-    once the run is complete, none), so redrawing the reference never reruns a simulation."""
+    packing job for each packing not yet committed and for none of the others (once the
+    run is complete, none), so redrawing the reference never reruns a simulation."""
     committed = sorted((ROOT / "results" / "reference" / "packings").glob("*/N*/seed*.nc"))
     study = yaml.safe_load((project / "config" / "reference.yaml").read_text())
     samples = study["samples"] if isinstance(study["samples"], list) else [study["samples"]] * len(study["sizes"])
@@ -424,6 +424,15 @@ def test_ci_study_end_to_end(project):
         assert re.search(rf"^{rule} +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
     for rule in ("packing", "spectrum", "ensemble", "figure"):
         assert f"rule {rule}:" not in touched.stdout, rule
+    # editing the ensembles' library code remakes the 4 ensembles (and what reads them), no
+    # spectrum and no packing; editing the spectra's remakes the 12 spectra, no packing
+    for edited, rule, count in (("diagnostics", "ensemble", 4), ("balance", "spectrum", 12)):
+        touched = dry_run_with_edit(project, project / "src" / "analysis" / f"{edited}.py",
+                                    lambda text: text + "# edited\n")
+        assert re.search(rf"^{rule} +{count}$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
+        assert "rule packing:" not in touched.stdout
+    assert "rule spectrum:" not in dry_run_with_edit(project, project / "src" / "analysis" / "diagnostics.py",
+                                                     lambda text: text + "# edited\n").stdout
     # the report
     snakemake(project, "--configfile", "config/ci.yaml", "--report", "results/report.html")
     assert (project / "results" / "report.html").stat().st_size > 10000

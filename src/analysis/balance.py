@@ -66,12 +66,17 @@ class BalanceResiduals:
     radial_34: float
 
 
+def stress_divergence(spectrum: Spectrum) -> np.ndarray:
+    """i k_b sigma_ab(k), the left-hand side of Eq. (div), (2, M, M) complex for a = x, y."""
+    kx, ky, _ = polar_angle_grid(spectrum.k)
+    cart = cartesian_tensor(spectrum.values)
+    return np.stack([1j * (kx * cart["xx"] + ky * cart["xy"]), 1j * (kx * cart["yx"] + ky * cart["yy"])])
+
+
 def balance_residuals(spectrum: Spectrum) -> BalanceResiduals:
     """The checks of Eqs. (div) and (mech) for one spectrum."""
     kx, ky, _ = polar_angle_grid(spectrum.k)
-    cart = cartesian_tensor(spectrum.values)
-    div_x = 1j * (kx * cart["xx"] + ky * cart["xy"])
-    div_y = 1j * (kx * cart["yx"] + ky * cart["yy"])
+    div_x, div_y = stress_divergence(spectrum)
     m = spectrum.n_max
     nonzero = np.ones(kx.shape, dtype=bool)
     nonzero[m, m] = False

@@ -109,6 +109,16 @@ def correlation_matrices(values: np.ndarray, k: np.ndarray, box_length: float) -
     )
 
 
+def shell_power(values: np.ndarray, k: np.ndarray, box_length: float) -> np.ndarray:
+    """Each sample's term of the shell averages of A <|v(k)|^2>_c for a scalar spectrum
+    ``values`` (S, M, M) complex, normalised as C (ensemble mean removed, 1/(S - 1)), over
+    the complete shells 1..n_max: (S, n_shell); their mean over samples is the shell
+    average."""
+    per_sample = _per_sample_products(values[:, None], box_length**2)  # (S, 1, 1, M, M)
+    n_shell = (len(k) - 1) // 2
+    return _shell_means(per_sample, shell_index(k, box_length), n_shell)[:, 0, 0]
+
+
 def block_average(shell_matrix: np.ndarray) -> np.ndarray:
     """Average of the 11, 12, 21, 22 entries (the pressure block of Eq. axial3), per shell;
     works on (..., 4, 4, n_shell) arrays."""

@@ -31,6 +31,15 @@ Layout (netCDF4, ``formats.ensemble``; every variable has ``units`` and ``long_n
   shell-averaged C_ring_11 and C_ring_44, m = 0, 2, 4.
 * ``V_P_fluctuation(radius)``: V_P without its k = 0 term, the spread of the samples'
   mean pressures (set by the protocol's target window, not by correlations).
+* diagnostics of an apparent anomaly (:mod:`analysis.diagnostics`), per shell with their
+  standard errors over samples: ``C11_longitudinal_shell`` (C_ring_11 minus the pressure
+  block: what residual forces add to C_ring_11), ``C11_residual_force_shell`` (its square
+  term A<|k^.f|^2>/(4k^2), from the net contact forces of Eq. div), ``C11_minus_C12_shell``
+  (Eq. mech's C_ring_11 = C_ring_12, a balance check); attributes ``balance_max_z`` and
+  ``balance_max_relative`` (the largest |C11 - C12| over its error and over C11, in the nu
+  window), ``pressure_mean``, ``pressure_spread``
+  (relative standard deviation of the samples' mean pressures) and
+  ``pressure_spread_for_eta_1`` (the spread that would make ``eta`` 1 on the eta window).
 * attributes: ``nu``, ``nu_low``, ``nu_high`` (from C_ring_11), ``nu_block*`` (from the
   pressure block), ``eta*`` (log slope of V_P: the paper's estimator, biased on a finite
   grid), ``nu_variance*`` (nu_V: V_P_fluctuation fitted by the V_P that C_ring_11 ~ k^-nu
@@ -53,10 +62,11 @@ import xarray as xr
 
 from formats.ensemble import ensemble_file_dataset
 from formats.netcdf import netcdf_global_attributes, write_atomically
-from formats.spectrum import COMPONENTS, complex_values, read_spectrum_file
+from formats.spectrum import COMPONENTS, complex_values, net_force_values, read_spectrum_file
 
 from .cli import increasing_range, refuse, run_and_report, writable_output
-from .correlations import CorrelationMatrices, block_average, correlation_matrices
+from .correlations import CorrelationMatrices, block_average, correlation_matrices, shell_power
+from .diagnostics import longitudinal_amplitude, pressure_spread_for_eta
 from .fits import Exponent, bootstrap_exponent, expanded_tail, grid_model_exponent, log_slope, percentile_interval
 from .spectrum_file import stale_spectra
 from .transforms import transform_tabulated
@@ -92,6 +102,43 @@ def _nu_plus_eta_grid(shell_k, per_shell_11, nu_window, radii, vp_rows, eta_wind
     low, high = percentile_interval(draws, confidence, s) or (np.nan, np.nan)
     return {"nu_plus_eta_grid": both(per_shell_11, vp_rows), "nu_plus_eta_grid_low": low,
             "nu_plus_eta_grid_high": high}
+
+
+def _diagnostics(spectra: list[xr.Dataset], c: CorrelationMatrices, lengths: np.ndarray,
+                 per_shell: np.ndarray) -> dict[str, np.ndarray]:
+    """Each sample's term (S, n_shell) of the shell diagnostics of residual forces
+    (analysis.diagnostics): C_ring_11 minus the pressure block, its square term from the
+    net contact forces, and C_ring_11 - C_ring_12.  Each sample's d(k) is taken on its own
+    cell's k and weighted by L_s / <L>, as the stress in :func:`pooled_correlations`."""
+    n_max = (len(c.k) - 1) // 2
+    n = np.arange(-n_max, n_max + 1)
+    d = np.stack([longitudinal_amplitude(net_force_values(ds), 2 * np.pi * n / length) * (length / c.box_length)
+                  for ds, length in zip(spectra, lengths, strict=True)])
+    return {"C11_longitudinal_shell": per_shell[:, 0, 0] - block_average(per_shell),
+            "C11_residual_force_shell": shell_power(0.5 * d, c.k, c.box_length),
+            "C11_minus_C12_shell": per_shell[:, 0, 0] - per_shell[:, 0, 1]}
+
+
+def _balance_and_spread_attrs(shell_k: np.ndarray, c11: np.ndarray, c11_minus_c12: np.ndarray,
+                              nu_window: tuple[float, float], radii: np.ndarray, vp_rows: np.ndarray,
+                              eta_window: tuple[float, float]) -> dict:
+    """balance_max_z and balance_max_relative: the largest |C11 - C12| over its standard
+    error, and over C11, in the nu window (a balanced ensemble has a z of order 1 from
+    roundoff alone, at a relative size of the balance tolerance);
+    the samples' mean pressure, its relative spread, and the spread that would bring the
+    log slope of V_P (the paper's eta) to 1 on the eta window."""
+    in_k = (shell_k >= nu_window[0]) & (shell_k <= nu_window[1])
+    error = c11_minus_c12.std(axis=0, ddof=1) / np.sqrt(len(c11_minus_c12))
+    z = np.abs(c11_minus_c12.mean(axis=0)) / np.where(error > 0, error, np.inf)
+    pressures = vp_rows[:, -1]
+    mean_pressure = float(pressures.mean())
+    in_r = (radii >= eta_window[0]) & (radii <= eta_window[1])
+    fluctuation = vp_rows[:, :-1].mean(axis=0)[in_r]
+    relative = np.abs(c11_minus_c12.mean(axis=0)) / np.abs(c11)
+    return {"balance_max_z": float(np.max(z[in_k])) if in_k.any() else float("nan"),
+            "balance_max_relative": float(np.max(relative[in_k])) if in_k.any() else float("nan"),
+            "pressure_mean": mean_pressure, "pressure_spread": float(pressures.std() / mean_pressure),
+            "pressure_spread_for_eta_1": pressure_spread_for_eta(radii[in_r], fluctuation, mean_pressure, 1.0)}
 
 
 def pooled_correlations(spectra: list[xr.Dataset]) -> CorrelationMatrices:
@@ -142,6 +189,7 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     vp_error = np.std([vp_statistic(vp_rows[rng.integers(0, s, s)]) for _ in range(200)], axis=0)
 
     per_shell = c.per_sample_radial_shell
+    diagnostics = _diagnostics(spectra, c, lengths, per_shell)
     common = dict(confidence=confidence, resamples=resamples)
     model = GridVarianceModel(mean_length, n_max, radii)
 
@@ -176,6 +224,9 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
         "V_P": vp, "V_P_error": vp_error, "V_P_fluctuation": vp_rows[:, :-1].mean(axis=0), "V_P_truncation": truncation,
         "pressure_transform": pressure_t, "torque_transform": torque_t,
     }
+    for name, rows in diagnostics.items():
+        values[name] = rows.mean(axis=0)
+        values[f"{name}_error"] = rows.std(axis=0, ddof=1) / np.sqrt(s)
     coordinates = {"a": list(COMPONENTS), "b": list(COMPONENTS), "kx": k, "ky": k,
                    "shell": np.arange(1, len(c.shell_k) + 1), "radius": radii, "m": ms, "r": transform_r,
                    "sample_seed": [int(ds.attrs.get("seed", -1)) for ds in spectra]}
@@ -193,6 +244,8 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     attrs.update(_nu_plus_eta_grid(c.shell_k, per_shell[:, 0, 0], nu_window, radii, vp_rows, eta_window,
                                    grid_fit, confidence, resamples))
     attrs["mean_pressure_variance"] = float(vp_rows[:, -1].var())
+    attrs.update(_balance_and_spread_attrs(c.shell_k, c.radial_shell[0, 0], diagnostics["C11_minus_C12_shell"],
+                                           nu_window, radii, vp_rows, eta_window))
     for name in ("mu", "model", "protocol", "n_particles"):
         values_ = {ds.attrs.get(name) for ds in spectra}
         if len(values_) > 1:

@@ -1,5 +1,5 @@
 """Is a packing file a valid packing of the paper's protocol?  The checks every packing of
-a result must pass (issue 11: every committed packing), from the file alone:
+a result must pass (every committed packing does), from the file alone:
 
 * mechanical equilibrium: the largest force and torque residuals (max |F_i| and
   max 2|tau_i|/d over the mean contact force) within the engine's
@@ -13,9 +13,9 @@ a result must pass (issue 11: every committed packing), from the file alone:
 
 And one check of the engine that wrote the file (``stale_rollback_rows``): each rollback
 row of the trace records the restored state, i.e. the state its undone stage started
-from.  Engines before the monitor fix of 2026-12-15 recorded the overshoot state there
-(and took the first adaptive timestep after a rollback from it); the committed
-N = 1024 reference set predates that fix (README).
+from.  Earlier engines read their monitors from a stale thermo output after a rollback,
+recorded the overshoot state there and took the first adaptive timestep after it from
+that state; the committed N = 1024 reference set was made so (docs/reference-study.md).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Packing statistics beside the claims: coordination with and without rattlers, sliding
-contacts, and the published values a reader compares them with (issue 10: did the
-protocol make sensible packings?).
+contacts, and the published values a reader compares them with (did the protocol make
+sensible packings?).
 
 z = 2 N_c / N counts every disk.  Rattlers are removed iteratively: disks with fewer
 than ``d + 1 = 3`` contacts for mu = 0 (a frictionless disk needs three to be held) and

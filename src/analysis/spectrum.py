@@ -20,6 +20,14 @@ Two evaluations:
   which turns the sum into a type-1 non-uniform FFT over the points r_i - s_q r_ij
   (FINUFFT); the number of nodes follows from the requested tolerance and the largest
   |k.r_ij| on the grid, and FINUFFT is asked for the same tolerance.
+
+The right-hand side of Eq. (div), the Fourier transform of the grains' net contact forces
+F_i = sum_j F_ij,
+
+    f_a(k) = (1/A) sum_i F_i^a e^{-ik.r_i}  =  i k_b sigma_ab(k),                        (2)
+
+is :func:`net_force_spectrum`: it vanishes in a balanced packing, and where it does not
+it is the divergence of the stress computed independently of the stress.
 """
 
 from __future__ import annotations
@@ -122,3 +130,28 @@ def hardy_spectrum_nufft(network: ContactNetwork, n_max: int, tolerance: float,
     values[0::2] = 0.5 * (f + mirrored)
     values[1::2] = -0.5j * (f - mirrored)
     return Spectrum(values=values, k=k, box_length=network.box_length)
+
+
+def net_force_spectrum(network: ContactNetwork, n_max: int, tolerance: float | None = None) -> np.ndarray:
+    """f_a(k) of (2), the net contact force density in Fourier space [force/length^2],
+    (2, M, M) complex for a = x, y on the grid of :func:`wavenumbers`: a direct sum when
+    ``tolerance`` is None, else a type-1 NUFFT (FINUFFT) at that relative tolerance."""
+    k = wavenumbers(n_max, network.box_length)
+    force = network.net_force() / network.area  # (N, 2)
+    positions = network.positions
+    if tolerance is None:
+        phase = np.exp(-1j * (k[:, None, None] * positions[None, None, :, 0]
+                              + k[None, :, None] * positions[None, None, :, 1]))  # (M, M, N)
+        return np.einsum("xyn,na->axy", phase, force)
+    import finufft
+
+    if not 0 < tolerance < 1:
+        raise ValueError(f"tolerance {tolerance} must lie in (0, 1)")
+    scale = 2.0 * np.pi / network.box_length
+    x = np.ascontiguousarray(np.mod(positions[:, 0] * scale, 2.0 * np.pi))
+    y = np.ascontiguousarray(np.mod(positions[:, 1] * scale, 2.0 * np.pi))
+    packed = np.ascontiguousarray(force[:, 0] + 1j * force[:, 1])
+    m = len(k)
+    f = finufft.nufft2d1(x, y, packed, (m, m), eps=tolerance, isign=-1, modeord=0)
+    mirrored = np.conj(f[::-1, ::-1])  # real sources: separate F_x and F_y by Hermitian symmetry
+    return np.stack([0.5 * (f + mirrored), -0.5j * (f - mirrored)])

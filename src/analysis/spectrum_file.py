@@ -14,25 +14,31 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import xarray as xr
 
 from formats.netcdf import write_atomically
 from formats.packing import read_packing
 from formats.spectrum import Spectrum, read_spectrum_file, spectrum_dataset
 
-from .balance import balance_residuals
+from .balance import balance_residuals, stress_divergence
 from .cli import refuse, run_and_report, writable_output
 from .network import network_from_dataset
-from .spectrum import hardy_spectrum_direct, hardy_spectrum_nufft
+from .spectrum import hardy_spectrum_direct, hardy_spectrum_nufft, net_force_spectrum
 
 
 def checked_spectrum_dataset(spectrum: Spectrum, method: str, tolerance: float, packing_attrs: dict,
-                             n_particles: int) -> xr.Dataset:
-    """The spectrum file of ``spectrum`` with its balance checks (analysis.balance)."""
+                             n_particles: int, net_force: np.ndarray | None = None) -> xr.Dataset:
+    """The spectrum file of ``spectrum`` with its balance checks (analysis.balance) and the
+    right-hand side of Eq. (div): ``net_force`` from the packing's contact forces, or, for a
+    spectrum given without them, the divergence of the stress (the same by Eq. div)."""
     residuals = balance_residuals(spectrum)
+    source = "contact forces: (1/A) sum_i F_i e^{-ik.r_i}"
+    if net_force is None:
+        net_force, source = stress_divergence(spectrum), "stress divergence: i k_b sigma_ab(k)"
     return spectrum_dataset(spectrum, method, tolerance, packing_attrs, n_particles,
                             {"divergence_residual": residuals.divergence, "radial_12_residual": residuals.radial_12,
-                             "radial_34_residual": residuals.radial_34})
+                             "radial_34_residual": residuals.radial_34}, net_force, source)
 
 
 def file_sha256(path: Path) -> str:
@@ -62,12 +68,14 @@ def make_spectrum_file(packing: Path, out: Path, n_max: int, tolerance: float, m
     network = network_from_dataset(ds)
     if method == "nufft":
         spectrum = hardy_spectrum_nufft(network, n_max, tolerance)
+        net_force = net_force_spectrum(network, n_max, tolerance)
     elif method == "direct":
         spectrum = hardy_spectrum_direct(network, n_max)
+        net_force = net_force_spectrum(network, n_max)
         tolerance = 0.0
     else:
         raise ValueError(f"unknown method {method!r} (expected 'nufft' or 'direct')")
-    result = checked_spectrum_dataset(spectrum, method, tolerance, dict(ds.attrs), network.n_particles)
+    result = checked_spectrum_dataset(spectrum, method, tolerance, dict(ds.attrs), network.n_particles, net_force)
     result.attrs["source_packing"] = str(packing)
     result.attrs["source_packing_sha256"] = file_sha256(packing)
     write_atomically(result, out)

@@ -1,6 +1,6 @@
 """The structure of the dilute phase along the compression: where do the anomalous
 correlations form?  (Paper Sec. IV.D: they are said to build up while the dilute system
-is compressed, before jamming; issue 11.)
+is compressed, before jamming.)
 
 For the N disk centres r_j of a state saved along the compression (the packing file's
 ``structure`` dimension) and of the final packing, in a square periodic cell of side L,

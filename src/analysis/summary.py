@@ -232,6 +232,36 @@ def _windows_line(ds: xr.Dataset) -> str:
             f"over R/L = {eta_fraction} (R = {_window_text(a.get('eta_window'))}, {a.get('eta_points')} radii).")
 
 
+def diagnostics_lines(checked: list[tuple[str, xr.Dataset]]) -> list[str]:
+    """The claims table's section on what could fake an anomaly (analysis.diagnostics):
+    the longitudinal part of C_ring_11 and its residual-force term in the lowest shell,
+    the balance check C_ring_11 = C_ring_12 over the nu window, the spread of the samples'
+    pressures, the paper's eta (the log slope of V_P with its k = 0 term) beside eta_grid,
+    and the spread that would bring that eta to 1."""
+    lines = ["", "## Diagnostics: what could fake an anomaly (analysis.diagnostics; not claims)", "",
+             "Residual forces add to C̊₁₁ a longitudinal part, C̊₁₁ minus the 11, 12, 21, 22 block (which does "
+             "not see them), whose square term A⟨|k̂·f|²⟩/(4k²) comes from the net contact forces f(k) of Eq. (div) "
+             "and grows as k⁻²; the balance check C̊₁₁ = C̊₁₂ (Eq. mech) is given over the ν window as the largest "
+             "|C̊₁₁ − C̊₁₂| in standard errors and relative to C̊₁₁ (roundoff alone gives a z of order 1). The "
+             "spread of the samples' mean pressures is a floor under V_P (its k = 0 term) that flattens the "
+             "paper's estimator η, the log slope of V_P; the last column is the spread that would bring that η "
+             "to 1 on the η window (0: already at or below 1).", "",
+             "| condition | N | (C̊₁₁ − block)/C̊₁₁, shell 1 | residual-force term/C̊₁₁, shell 1 | "
+             r"max \|C̊₁₁ − C̊₁₂\|: z, relative | P spread | η (V_P with k = 0) | η_grid | P spread for η = 1 |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for label, ds in checked:
+        a = ds.attrs
+        c11 = float(ds["C_radial_shell"].values[0, 0, 0])
+        longitudinal = float(ds["C11_longitudinal_shell"].values[0]) / c11
+        residual = float(ds["C11_residual_force_shell"].values[0]) / c11
+        lines.append(f"| {label} | {a.get('n_particles')} | {longitudinal:.2g} | {residual:.2g} | "
+                     f"{a['balance_max_z']:.2g}, {a['balance_max_relative']:.2g} | {100 * a['pressure_spread']:.2f} % | "
+                     f"{a['eta']:.2f} [{a['eta_low']:.2f}, {a['eta_high']:.2f}] | "
+                     f"{a['eta_grid']:.2f} [{a['eta_grid_low']:.2f}, {a['eta_grid_high']:.2f}] | "
+                     f"{100 * a['pressure_spread_for_eta_1']:.1f} % |")
+    return lines
+
+
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
                     structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
                     packings_csv: Path | None = None,
@@ -318,6 +348,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         lines.append(f"| {label} | {ds.attrs.get('n_particles')} | {checks['C11 vs C22']:.2g} | "
                      f"{checks['C11 vs C12']:.2g} | {checks['C33 vs C44']:.2g} | {checks['C33 vs C34']:.2g} | "
                      f"{checks['C13 vs C14']:.2g} | {checks['C13 vs C23']:.2g} |")
+    lines += diagnostics_lines(checked)
     write_text(lines, out)
 
 

@@ -212,7 +212,7 @@ SMALLEST_EXCESS = 0.2
 def dilute_density_excess(log_ratio: tuple[float, float, float, int], packing_fraction: float,
                           shells: tuple[int, int]) -> Verdict:
     """Beyond the paper (a mechanism for Sec. IV.D's claim that the anomaly forms before
-    jamming; issue 11): friction builds excess long-wavelength density fluctuations,
+    jamming): friction builds excess long-wavelength density fluctuations,
     ln S_low(mu = 1) - ln S_low(mu = 0) > 0, seed-paired at equal packing fraction.  Both
     members of a pair start from the same random state, so the test asks what friction
     changed along the compression; a null result does not contradict Sec. IV.D, whose

@@ -33,6 +33,14 @@ VARIABLES = {
     "V_P_error": (_RADIUS, PRESSURE2, "bootstrap standard deviation of V_P"),
     "V_P_fluctuation": (_RADIUS, PRESSURE2, "V_P without the spread of the samples' mean pressures (the k = 0 term)"),
     "V_P_truncation": (_RADIUS, "1", "outer-shell share of the k-sum (truncation bound)"),
+    "C11_longitudinal_shell": (_SHELL, STRESS2, "C_ring_11 minus the pressure block: the longitudinal part that "
+                               "residual forces add (analysis.diagnostics)"),
+    "C11_longitudinal_shell_error": (_SHELL, STRESS2, "standard error over samples"),
+    "C11_residual_force_shell": (_SHELL, STRESS2, "A <|(k/|k|).f|^2> / (4 k^2) from the net contact forces f(k) of "
+                                 "Eq. (div): the square term of C11_longitudinal_shell"),
+    "C11_residual_force_shell_error": (_SHELL, STRESS2, "standard error over samples"),
+    "C11_minus_C12_shell": (_SHELL, STRESS2, "C_ring_11 - C_ring_12, zero under balance (Eq. mech)"),
+    "C11_minus_C12_shell_error": (_SHELL, STRESS2, "standard error over samples"),
     "pressure_transform": (("m", "r"), PRESSURE2, "Eq. (transforms) of C_ring_11"),
     "torque_transform": (("m", "r"), PRESSURE2, "Eq. (transforms) of C_ring_44"),
 }

@@ -1,4 +1,4 @@
-"""The exponents against system size (issue 10): nu_block, eta_grid and the torque alpha
+"""The exponents against system size: nu_block, eta_grid and the torque alpha
 of every condition, with their intervals, against 1/sqrt(N) (proportional to 1/L), and a
 weighted linear trend in 1/sqrt(N) extrapolated to the infinite cell: fitted where there
 are three sizes or more; with two, the line through them (dotted: two sizes leave no
