@@ -17,8 +17,10 @@ radius_large: 0.49          # [length] R_2, the other half (paper)
 kn: 2.0e+6                  # [force/length^1.5] k_n' (paper: k_n = k_t = 2e6)
 kt: 2.0e+6                  # [force/length^1.5] k_t' (paper)
 gamma_n: 50.0               # [mass/(time length^0.5)] gamma_n', normal damping; the paper leaves it
-                            # open.  At the target's overlaps (sqrt(Delta R) ~ 1e-2) it damps a
-                            # contact's vibration within a few periods: restitution ~0.5
+                            # open.  Collisions are nearly elastic with it: a two-disk normal
+                            # collision under Eq. (forces) rebounds with restitution 0.995-0.999 at
+                            # impact speeds 1-1e-3 (damping ratio ~1e-3 at the target's overlaps);
+                            # what dissipates is global_damping
 gamma_t: 50.0               # [mass/(time length^0.5)] gamma_t', tangential damping; as gamma_n'
 mu: 1.0                     # Coulomb coefficient (paper: mostly 1; 0 is frictionless).  Set per condition
 model: A                    # Coulomb limit reached abruptly (A) or smoothly, Eq. (Ft) (B).  Set per condition
@@ -39,8 +41,8 @@ adaptive_timestep: true     # every check_interval steps, take the largest times
                             # phase then takes far fewer steps; the schedule per unit time is unchanged.
                             # Equivalent to a fixed 1e-4 at N = 512 (docs/notes/timestep-control.md)
 max_timestep: 2.0e-3        # [time] cap of the adaptive timestep: the drag global_damping * dt stays
-                            # ~1e-3 per step, and a grain at the dilute phase's speeds (< 1e-2) moves
-                            # < 1e-4 of the neighbour skin per step
+                            # <= 2e-3 per step, and a grain at the dilute phase's speeds (< 1e-2)
+                            # moves < 1e-4 of the neighbour skin per step
 timestep_safety: 0.5        # fraction of the safe timestep that the adaptive timestep uses: room for
                             # overlaps to grow 16x within one check_interval
 steps_per_collision: 20     # minimum MD steps per Hertz collision (half period of the stiffest contact
@@ -52,7 +54,8 @@ check_every: 200            # [MD steps] how often the plugin reduces its safety
                             # overlaps, non-finite forces) over the MPI ranks; not check_interval
 global_damping: 1.0         # [mass/time] the paper's "added damping": a drag on velocities (fix viscous)
                             # and on spins (viscous/sphere, scaled by R^2), so that rattlers and the
-                            # dilute gas come to rest; ~1/100 of the contact frequency at the target
+                            # dilute gas come to rest; ~1/240 of a contact's angular frequency at the
+                            # target (k_n ~ 3e4, reduced mass 1/2)
 
 # --- protocol (paper Sec. II): compression cycles to the target pressure ---
 # The schedule is physical, rates per unit time and durations in time units; the paper's
@@ -93,7 +96,7 @@ max_final_relaxation_time: 500.0 # [time] cap on the final relaxation of a state
                                  # past 3x the time left (engine.protocol.final_relaxation_is_hopeless);
                                  # the protocol then compresses on
 final_damping: 10.0         # [mass/time] global damping of the final relaxation only (fixed cell, P in
-                            # the window): at global_damping 1 about a fifth of the balanced frictional
+                            # the window): at global_damping 1 a quarter of the balanced frictional
                             # states are unstable and oscillate (docs/notes/final-relaxation.md).  It
                             # changes no stage before the first final relaxation
 jamming_pressure: 1.0e-3    # [force/length] a relaxed state above this pressure is jammed

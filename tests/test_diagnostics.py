@@ -23,7 +23,7 @@ from formats.spectrum import Spectrum
 BOX, N_MAX, SAMPLES = 20.0, 6, 24
 
 
-def spectra_with_residual_forces(rng, d_scale: float):
+def spectra_with_residual_forces(rng, d_scale: float, boxes: np.ndarray | None = None):
     """S spectra whose radial components are sigma_ring_1 = s + d/2, sigma_ring_2 = s - d/2
     (s, d, sigma_ring_3 = sigma_ring_4 independent Hermitian noise; d of size d_scale), with
     the net-force spectrum f = -i k d k^ that Eq. (div) gives for that d; and (s, d)."""
@@ -46,9 +46,13 @@ def spectra_with_residual_forces(rng, d_scale: float):
         along = np.where(kabs > 0, -1j * kabs * d, 0.0)  # k^.f = -i k d
         unit = np.stack([np.where(kabs > 0, kx / kabs, 0.0), np.where(kabs > 0, ky / kabs, 0.0)])
     force = unit[None] * along[:, None]
-    out = [checked_spectrum_dataset(Spectrum(v, k, BOX), "nufft", 1e-12,
-                                    {"mu": 1.0, "model": "A", "protocol": "standard", "seed": i}, 400, f)
-           for i, (v, f) in enumerate(zip(cartesian, force, strict=True), start=1)]
+    if boxes is None:
+        boxes = np.full(SAMPLES, BOX)
+    # a cell of side L_s: the same sigma(n) and d(n) on k = 2 pi n / L_s, so f = -i k_s d k^
+    out = [checked_spectrum_dataset(Spectrum(v, k * BOX / box, box), "nufft", 1e-12,
+                                    {"mu": 1.0, "model": "A", "protocol": "standard", "seed": i}, 400,
+                                    f * BOX / box)
+           for i, (v, f, box) in enumerate(zip(cartesian, force, boxes, strict=True), start=1)]
     return out, s, d
 
 
@@ -95,6 +99,21 @@ def unbalanced_network(rng, box: float, n: int = 150, contacts: int = 300) -> Co
     branch = PeriodicCell.square(box).minimum_image(positions[i] - positions[j])
     force = rng.normal(size=(contacts, 2)) + 2.0 * branch
     return ContactNetwork(positions, i, j, branch, force, box)
+
+
+def test_the_force_route_and_the_stress_route_agree_in_cells_of_different_sizes():
+    """Samples whose cells differ by a few per cent (as packings at one target do): the
+    square term from the net forces (each on its own cell's k, weighted by L_s/<L> as the
+    stress is) is what the stress's C11 - C12 and C11 - block leave between them,
+    C11_minus_C12 - C11_longitudinal = A<|d|^2>/4, to roundoff."""
+    rng = np.random.default_rng(11)
+    boxes = BOX * (1 + rng.uniform(-0.03, 0.03, SAMPLES))
+    spectra, _, _ = spectra_with_residual_forces(rng, 1.5, boxes)
+    a = ensemble(spectra)
+    difference = a["C11_minus_C12_shell"].values - a["C11_longitudinal_shell"].values
+    np.testing.assert_allclose(a["C11_residual_force_shell"].values, difference, rtol=1e-9)
+    assert np.all(a["C11_residual_force_shell"].values > 0)
+    assert a.attrs["net_force_source"].startswith("contact forces")
 
 
 def test_a_spectrum_of_an_unbalanced_packing_carries_eq_div():
@@ -146,6 +165,7 @@ def test_the_pressure_spread_for_eta_brings_the_log_slope_there():
     assert eta_with_floor(radii, fluctuation, (1.5 * spread * pressure) ** 2) < 1.0
     assert eta_with_floor(radii, fluctuation, 0.0) == pytest.approx(2.0, abs=1e-12)
     assert pressure_spread_for_eta(radii, radii**-0.5, pressure, 1.0) == 0.0
+    assert np.isnan(pressure_spread_for_eta(radii, fluctuation, pressure, 0.0))  # no floor makes a slope 0
     assert np.isnan(pressure_spread_for_eta(radii, fluctuation - 1.0, pressure, 1.0))
     # the floor that makes the slope 1 is the one two evaluations bracket: monotone in the floor
     floors = np.geomspace(1e-4, 10.0, 30)
@@ -153,12 +173,23 @@ def test_the_pressure_spread_for_eta_brings_the_log_slope_there():
     assert np.all(np.diff(slopes) < 0)
 
 
-def test_the_ensemble_reports_the_spread_of_its_pressures():
+def test_the_ensemble_reports_the_spread_of_its_pressures_as_its_eta_uses_it():
     """pressure_mean and pressure_spread are the samples' sigma_1(0) mean and relative
-    standard deviation; the spread for eta = 1 is what the V_P fluctuation part asks."""
+    standard deviation; the log slope of V_P_fluctuation + (spread P)^2 over the eta window
+    is the ensemble's eta (the paper's estimator, V_P with its k = 0 term), and with the
+    spread for eta = 1 it is 1."""
     spectra, s, _ = spectra_with_residual_forces(np.random.default_rng(8), 0.0)
-    a = ensemble(spectra).attrs
+    ds = ensemble(spectra)
+    a = ds.attrs
     p = s[:, N_MAX, N_MAX].real
     assert a["pressure_mean"] == pytest.approx(p.mean(), rel=1e-12)
     assert a["pressure_spread"] == pytest.approx(p.std() / p.mean(), rel=1e-9)
-    assert a["pressure_spread_for_eta_1"] >= 0
+    radii = ds["radius"].values
+    inside = (radii >= a["eta_window"][0]) & (radii <= a["eta_window"][1])
+    fluctuation = ds["V_P_fluctuation"].values[inside]
+    floor = (a["pressure_spread"] * a["pressure_mean"]) ** 2
+    assert eta_with_floor(radii[inside], fluctuation, floor) == pytest.approx(a["eta"], abs=1e-9)
+    assert a["eta"] > 1  # so a larger spread is needed to bring it to 1
+    needed = (a["pressure_spread_for_eta_1"] * a["pressure_mean"]) ** 2
+    assert a["pressure_spread_for_eta_1"] > a["pressure_spread"]
+    assert eta_with_floor(radii[inside], fluctuation, needed) == pytest.approx(1.0, abs=1e-8)

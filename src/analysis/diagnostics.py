@@ -56,14 +56,19 @@ def pressure_spread_for_eta(radii: np.ndarray, fluctuation: np.ndarray, mean_pre
     """The relative spread s of the samples' mean pressures [1] whose k = 0 term
     (s P)^2, added to V_P's fluctuation part over the fit window (``radii``,
     ``fluctuation``), makes the log slope eta: 0 if the fluctuation part alone is already
-    at or below ``eta``; NaN if V_P is not positive.  The floor only flattens the slope,
-    so the solution is unique."""
-    if np.any(fluctuation <= 0) or not mean_pressure > 0:
+    at or below ``eta``; NaN if V_P is not positive, eta is not, or no floor reaches it.
+    For a V_P that falls with R the floor only flattens the slope, so the solution is
+    unique; on noisy data brentq returns one crossing."""
+    if np.any(fluctuation <= 0) or not mean_pressure > 0 or not eta > 0:
         return float("nan")
     if eta_with_floor(radii, fluctuation, 0.0) <= eta:
         return 0.0
     high = float(fluctuation.max())
-    while eta_with_floor(radii, fluctuation, high) > eta:
+    for _ in range(60):  # a floor of 4^60 times V_P flattens any slope far below a positive eta
+        if eta_with_floor(radii, fluctuation, high) < eta:
+            break
         high *= 4.0
+    else:
+        return float("nan")
     floor = brentq(lambda c: eta_with_floor(radii, fluctuation, c) - eta, 0.0, high, xtol=1e-14 * high, rtol=1e-12)
     return float(np.sqrt(floor) / mean_pressure)

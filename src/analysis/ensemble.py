@@ -39,7 +39,8 @@ Layout (netCDF4, ``formats.ensemble``; every variable has ``units`` and ``long_n
   ``balance_max_relative`` (the largest |C11 - C12| over its error and over C11, in the nu
   window), ``pressure_mean``, ``pressure_spread``
   (relative standard deviation of the samples' mean pressures) and
-  ``pressure_spread_for_eta_1`` (the spread that would make ``eta`` 1 on the eta window).
+  ``pressure_spread_for_eta_1`` (the spread that would make ``eta`` 1 on the eta window),
+  ``net_force_source`` (the spectra's: from contact forces, or the stress's own divergence).
 * attributes: ``nu``, ``nu_low``, ``nu_high`` (from C_ring_11), ``nu_block*`` (from the
   pressure block), ``eta*`` (log slope of V_P: the paper's estimator, biased on a finite
   grid), ``nu_variance*`` (nu_V: V_P_fluctuation fitted by the V_P that C_ring_11 ~ k^-nu
@@ -244,6 +245,8 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     attrs.update(_nu_plus_eta_grid(c.shell_k, per_shell[:, 0, 0], nu_window, radii, vp_rows, eta_window,
                                    grid_fit, confidence, resamples))
     attrs["mean_pressure_variance"] = float(vp_rows[:, -1].var())
+    # where the residual-force term came from: the contact forces (independent of the stress) or not
+    attrs["net_force_source"] = "; ".join(sorted({str(ds.attrs.get("net_force_source", "unknown")) for ds in spectra}))
     attrs.update(_balance_and_spread_attrs(c.shell_k, c.radial_shell[0, 0], diagnostics["C11_minus_C12_shell"],
                                            nu_window, radii, vp_rows, eta_window))
     for name in ("mu", "model", "protocol", "n_particles"):
