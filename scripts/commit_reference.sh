@@ -35,7 +35,9 @@ while true; do
   if [ -e results/benchmarks/paper_scale.csv ]; then
     keep_copy results/benchmarks/paper_scale.csv "$copies"
   fi
-  git add -- "$pattern" "$copies" 2>/dev/null || true
+  # new and changed files only: a packing that Snakemake removed to remake it is never
+  # committed as deleted
+  git add --ignore-removal -- "$pattern" "$copies" 2>/dev/null || true
   if ! git diff --cached --quiet -- results/reference; then
     count=$(git diff --cached --name-only -- results/reference | wc -l)
     # a commit made by hand at the same moment holds the index lock: try again next round

@@ -28,10 +28,15 @@ trap 'kill "$committer" 2>/dev/null || true' EXIT
 # one packing at a time on 2 ranks, in the order given: CONDITION... at N = 16000, seeds 1-8
 paper_scale_packings() {
   local seed condition
+  local target
   for seed in 1 2 3 4 5 6 7 8; do
     for condition in "$@"; do
+      target="results/reference/packings/${condition}/N16000/seed${seed}.nc"
+      # a finished packing stands, whatever Snakemake's record of the parameters it was
+      # started with (an edit of the plugin's sources since then would otherwise remake it)
+      [ -e "$target" ] && continue
       # targets before --configfile: Snakemake's --configfile takes every argument after it
-      ./study.sh "results/reference/packings/${condition}/N16000/seed${seed}.nc" --cores 2 \
+      ./study.sh "$target" --cores 2 \
         --config mpi_ranks=2 "${extra[@]}" --configfile config/reference.yaml \
         || echo "$(date -u +%FT%TZ) ${condition} seed ${seed} failed: see its log under results/reference/logs/packing"
     done
@@ -52,7 +57,7 @@ done
 ./study.sh "$@" --configfile config/reference.yaml
 # reached only when the whole study succeeded (set -e): every ensemble, table and figure is
 # made from complete ensembles, so they are committed with the last packings
-git add -- ':(glob)results/reference/packings/*/N*/seed*.nc' results/reference/ensembles \
+git add --ignore-removal -- ':(glob)results/reference/packings/*/N*/seed*.nc' results/reference/ensembles \
   results/reference/structure results/reference/summary results/reference/figures
 git diff --cached --quiet -- results/reference \
   || git commit -q -m "Reference study: the last packings, with the ensembles, tables and figures" -- results/reference
