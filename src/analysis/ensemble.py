@@ -121,21 +121,20 @@ def _diagnostics(spectra: list[xr.Dataset], c: CorrelationMatrices, lengths: np.
 
 
 def _balance_and_spread_attrs(shell_k: np.ndarray, c11: np.ndarray, c11_minus_c12: np.ndarray,
-                              nu_window: tuple[float, float], radii: np.ndarray, vp_rows: np.ndarray,
-                              eta_window: tuple[float, float]) -> dict:
+                              c11_minus_c12_error: np.ndarray, nu_window: tuple[float, float], radii: np.ndarray,
+                              vp_rows: np.ndarray, eta_window: tuple[float, float]) -> dict:
     """balance_max_z and balance_max_relative: the largest |C11 - C12| over its standard
     error, and over C11, in the nu window (a balanced ensemble has a z of order 1 from
     roundoff alone, at a relative size of the balance tolerance);
     the samples' mean pressure, its relative spread, and the spread that would bring the
     log slope of V_P (the paper's eta) to 1 on the eta window."""
     in_k = (shell_k >= nu_window[0]) & (shell_k <= nu_window[1])
-    error = c11_minus_c12.std(axis=0, ddof=1) / np.sqrt(len(c11_minus_c12))
-    z = np.abs(c11_minus_c12.mean(axis=0)) / np.where(error > 0, error, np.inf)
+    z = np.abs(c11_minus_c12) / np.where(c11_minus_c12_error > 0, c11_minus_c12_error, np.inf)
     pressures = vp_rows[:, -1]
     mean_pressure = float(pressures.mean())
     in_r = (radii >= eta_window[0]) & (radii <= eta_window[1])
     fluctuation = vp_rows[:, :-1].mean(axis=0)[in_r]
-    relative = np.abs(c11_minus_c12.mean(axis=0)) / np.abs(c11)
+    relative = np.abs(c11_minus_c12) / np.abs(c11)
     return {"balance_max_z": float(np.max(z[in_k])) if in_k.any() else float("nan"),
             "balance_max_relative": float(np.max(relative[in_k])) if in_k.any() else float("nan"),
             "pressure_mean": mean_pressure, "pressure_spread": float(pressures.std() / mean_pressure),
@@ -247,8 +246,8 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     attrs["mean_pressure_variance"] = float(vp_rows[:, -1].var())
     # where the residual-force term came from: the contact forces (independent of the stress) or not
     attrs["net_force_source"] = "; ".join(sorted({str(ds.attrs.get("net_force_source", "unknown")) for ds in spectra}))
-    attrs.update(_balance_and_spread_attrs(c.shell_k, c.radial_shell[0, 0], diagnostics["C11_minus_C12_shell"],
-                                           nu_window, radii, vp_rows, eta_window))
+    attrs.update(_balance_and_spread_attrs(c.shell_k, c.radial_shell[0, 0], values["C11_minus_C12_shell"],
+                                           values["C11_minus_C12_shell_error"], nu_window, radii, vp_rows, eta_window))
     for name in ("mu", "model", "protocol", "n_particles"):
         values_ = {ds.attrs.get(name) for ds in spectra}
         if len(values_) > 1:

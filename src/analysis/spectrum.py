@@ -102,8 +102,6 @@ def hardy_spectrum_nufft(network: ContactNetwork, n_max: int, tolerance: float,
 
     The four real components are packed into two complex transforms (sigma1 + i sigma2,
     sigma3 + i sigma4) and separated with the Hermitian symmetry of real sources."""
-    import finufft
-
     if not 0 < tolerance < 1:
         raise ValueError(f"tolerance {tolerance} must lie in (0, 1)")
     k = wavenumbers(n_max, network.box_length)
@@ -114,22 +112,31 @@ def hardy_spectrum_nufft(network: ContactNetwork, n_max: int, tolerance: float,
     nodes, weights = np.polynomial.legendre.leggauss(q)
     s, w = 0.5 * (nodes + 1.0), 0.5 * weights  # on [0, 1]
     points = network.origin[None, :, :] - s[:, None, None] * network.branch[None, :, :]  # (q, Nc, 2)
-    scale = 2.0 * np.pi / network.box_length
-    x = np.ascontiguousarray((points[..., 0] * scale).ravel())
-    y = np.ascontiguousarray((points[..., 1] * scale).ravel())
-    x = np.mod(x, 2.0 * np.pi)
-    y = np.mod(y, 2.0 * np.pi)
     strengths = spherical_strengths(network)  # (4, Nc)
     packed = np.stack([strengths[0] + 1j * strengths[1], strengths[2] + 1j * strengths[3]])  # (2, Nc)
     c = (w[None, :, None] * packed[:, None, :]).reshape(2, -1)
-    f = finufft.nufft2d1(x, y, np.ascontiguousarray(c), (m, m), eps=tolerance, isign=-1, modeord=0,
+    values = _type1_of_real_pairs(points.reshape(-1, 2), network.box_length, c, m, tolerance, threads)
+    return Spectrum(values=values, k=k, box_length=network.box_length)
+
+
+def _type1_of_real_pairs(points: np.ndarray, box_length: float, packed: np.ndarray, m: int, tolerance: float,
+                         threads: int = 1) -> np.ndarray:
+    """sum_j w_j e^{-ik.r_j}, k = 2 pi n / L on the m x m grid of n, for T pairs of real
+    weights packed as w = a + i b, ``packed`` (T, Np), at the ``points`` r_j (Np, 2): a
+    type-1 NUFFT (FINUFFT), unpacked by the Hermitian symmetry of real sources into
+    (2T, m, m), the transforms of a_1, b_1, a_2, b_2, ..."""
+    import finufft
+
+    scale = 2.0 * np.pi / box_length
+    x = np.mod(np.ascontiguousarray(points[:, 0] * scale), 2.0 * np.pi)
+    y = np.mod(np.ascontiguousarray(points[:, 1] * scale), 2.0 * np.pi)
+    f = finufft.nufft2d1(x, y, np.ascontiguousarray(packed), (m, m), eps=tolerance, isign=-1, modeord=0,
                          nthreads=threads)
-    # f[t, ix, iy] = sum_j c_tj exp(-i (n_x x_j + n_y y_j)); unpack the real pairs
     mirrored = np.conj(f[:, ::-1, ::-1])
-    values = np.empty((4, m, m), dtype=complex)
+    values = np.empty((2 * len(packed), m, m), dtype=complex)
     values[0::2] = 0.5 * (f + mirrored)
     values[1::2] = -0.5j * (f - mirrored)
-    return Spectrum(values=values, k=k, box_length=network.box_length)
+    return values
 
 
 def net_force_spectrum(network: ContactNetwork, n_max: int, tolerance: float | None = None) -> np.ndarray:
@@ -143,15 +150,7 @@ def net_force_spectrum(network: ContactNetwork, n_max: int, tolerance: float | N
         phase = np.exp(-1j * (k[:, None, None] * positions[None, None, :, 0]
                               + k[None, :, None] * positions[None, None, :, 1]))  # (M, M, N)
         return np.einsum("xyn,na->axy", phase, force)
-    import finufft
-
     if not 0 < tolerance < 1:
         raise ValueError(f"tolerance {tolerance} must lie in (0, 1)")
-    scale = 2.0 * np.pi / network.box_length
-    x = np.ascontiguousarray(np.mod(positions[:, 0] * scale, 2.0 * np.pi))
-    y = np.ascontiguousarray(np.mod(positions[:, 1] * scale, 2.0 * np.pi))
-    packed = np.ascontiguousarray(force[:, 0] + 1j * force[:, 1])
-    m = len(k)
-    f = finufft.nufft2d1(x, y, packed, (m, m), eps=tolerance, isign=-1, modeord=0)
-    mirrored = np.conj(f[::-1, ::-1])  # real sources: separate F_x and F_y by Hermitian symmetry
-    return np.stack([0.5 * (f + mirrored), -0.5j * (f - mirrored)])
+    return _type1_of_real_pairs(positions, network.box_length, (force[:, 0] + 1j * force[:, 1])[None], len(k),
+                                tolerance)
