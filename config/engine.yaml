@@ -18,9 +18,9 @@ kn: 2.0e+6                  # [force/length^1.5] k_n' (paper: k_n = k_t = 2e6)
 kt: 2.0e+6                  # [force/length^1.5] k_t' (paper)
 gamma_n: 50.0               # [mass/(time length^0.5)] gamma_n', normal damping; the paper leaves it
                             # open.  Collisions are nearly elastic with it: a two-disk normal
-                            # collision under Eq. (forces) rebounds with restitution 0.995-0.999 at
-                            # impact speeds 1-1e-3 (damping ratio ~1e-3 at the target's overlaps);
-                            # what dissipates is global_damping
+                            # collision under Eq. (forces) rebounds with restitution 0.997, 0.9988
+                            # and 0.9995 at impact speeds 1e-1, 1e-3 and 1e-5 (R 0.35 on 0.49;
+                            # engine.contact_law.normal_restitution); what dissipates is global_damping
 gamma_t: 50.0               # [mass/(time length^0.5)] gamma_t', tangential damping; as gamma_n'
 mu: 1.0                     # Coulomb coefficient (paper: mostly 1; 0 is frictionless).  Set per condition
 model: A                    # Coulomb limit reached abruptly (A) or smoothly, Eq. (Ft) (B).  Set per condition
@@ -56,6 +56,9 @@ global_damping: 1.0         # [mass/time] the paper's "added damping": a drag on
                             # and on spins (viscous/sphere, scaled by R^2), so that rattlers and the
                             # dilute gas come to rest; ~1/240 of a contact's angular frequency at the
                             # target (k_n ~ 3e4, reduced mass 1/2)
+spin_drag: true             # whether the added damping also drags spins (fix viscous/sphere); false: a
+                            # drag on velocities alone, as LAMMPS's fix viscous is, the paper's literal
+                            # "added damping".  Spins then lose energy only in contacts.  A protocol test
 
 # --- protocol (paper Sec. II): compression cycles to the target pressure ---
 # The schedule is physical, rates per unit time and durations in time units; the paper's
@@ -95,6 +98,12 @@ max_final_relaxation_time: 500.0 # [time] cap on the final relaxation of a state
                                  # balance check, and gives up early when the residual's decay projects
                                  # past 3x the time left (engine.protocol.final_relaxation_is_hopeless);
                                  # the protocol then compresses on
+final_state: balanced       # what the packing is: "balanced", the state in the target window after a
+                            # final relaxation at final_damping to final_force_tolerance, grains
+                            # stopped; "as_relaxed", the first relaxed state in the window taken as it
+                            # is (velocities, spins and residual forces kept; no final relaxation), the
+                            # paper's schedule read literally.  A protocol test: its packings fail the
+                            # balance that the spectra's identities assume, and the checks say so
 final_damping: 10.0         # [mass/time] global damping of the final relaxation only (fixed cell, P in
                             # the window): at global_damping 1 a quarter of the balanced frictional
                             # states are unstable and oscillate (docs/notes/final-relaxation.md).  It

@@ -23,6 +23,35 @@ conditions:
   # Eq. (rotation), seeds 1-8 (seed-paired with frictional_A) at N = 2048
   - {name: frictional_A_radius_weighted, mu: 1.0, model: A, protocol: standard, rolling: radius_weighted,
      sizes: [2048], samples: 8}
+  # Tests of the protocol choices the paper leaves unstated (docs/reference-study.md, "What
+  # could make nu ~ 1"): frictional_A with one choice changed, seeds 1-8 at N = 2048, each
+  # seed-paired with frictional_A's.  Not roles: they enter no claim of the paper.
+  # 1. the paper's schedule read literally: every relaxation the paper's 5e5 MD steps at
+  #    dt = 1e-4 (50 time units), the added damping a drag on velocities alone (fix viscous),
+  #    no final relaxation: the packing is the first relaxed state in the target window, as it
+  #    is.  The adaptive timestep stays (equivalent to a fixed 1e-4, docs/notes/timestep-control.md;
+  #    a fixed one costs 4x the MD steps).  Its spectra are of the contact stress as it is
+  - {name: test_literal_schedule, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+     engine: {relaxation: fixed, spin_drag: false, final_state: as_relaxed}}
+  # 2. the size of the added damping: a tenth, on velocities alone; the final relaxation as in
+  #    the reference (balanced packings: only the history differs)
+  - {name: test_weak_drag, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+     engine: {global_damping: 0.1, spin_drag: false}}
+  # 3. a more dilute start (the paper: "a large two-dimensional box")
+  - {name: test_dilute_start, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+     engine: {initial_packing_fraction: 0.10}}
+  # 4. dissipative collisions: gamma_n' = gamma_t' = 4600 gives a normal restitution of 0.90 at
+  #    the dilute phase's impact speeds ~1e-3 (0.85-0.94 over 1e-2-1e-4), against 0.999 of the
+  #    reference's 50 (engine.contact_law.normal_restitution)
+  - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+     engine: {gamma_n: 4600.0, gamma_t: 4600.0}}
+  # 5. a higher target pressure (the paper gives none): 10x
+  - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+     engine: {target_pressure: 100.0}}
+  # 6. a slower compression: a third of the reference's rate per unit time, the paper's rate
+  #    per MD step read at dt = 3e-4 instead of 1e-4
+  - {name: test_slow_compression, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+     engine: {strain_rate: 1.6666666666666666e-4}}
 sizes: [1024, 2048, 16000]
 samples: [16, 16, 8]           # 8 at the paper's N = 16000: ~30 min of both cores each
 results: results/reference

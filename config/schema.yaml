@@ -10,8 +10,9 @@ properties:
   conditions:
     description: >-
       the ensembles to simulate; each is a friction coefficient, a contact model and a protocol,
-      optionally a rolling convention (a sensitivity test: the engine section's otherwise) and
-      fewer sizes or samples than the study's (a reduced ensemble)
+      optionally a rolling convention (a sensitivity test: the engine section's otherwise), engine
+      values of its own (a test of a protocol choice) and fewer sizes or samples than the study's
+      (a reduced ensemble)
     type: array
     minItems: 1
     items:
@@ -27,6 +28,10 @@ properties:
           description: "rolling convention of this condition's contact law (config/engine.yaml: rolling)"
           type: string
           enum: [paper, radius_weighted]
+        engine:
+          description: "this condition's own engine values, over the study's engine section (any key of
+            config/engine.yaml but mu, model, protocol and rolling, which are the condition's own keys)"
+          type: object
         sizes:
           description: "this condition's sizes, some of the study's sizes (default: all of them)"
           type: array

@@ -130,12 +130,16 @@ def workflow_engine(settings):
         raise ValueError(f"config: {error}") from None
 
 
+CONDITION_KEYS = ("mu", "model", "protocol", "rolling")  # engine keys a condition sets as its own keys
+
+
 def condition_engine(condition):
     """A condition's engine parameters: the study's `engine:` overrides, then the
-    condition's mu, model and protocol, and its rolling convention where it gives one."""
+    condition's own `engine:` values, then its mu, model and protocol, and its rolling
+    convention where it gives one."""
     c = CONDITIONS[condition]
-    own = {key: c[key] for key in ("mu", "model", "protocol", "rolling") if key in c}
-    return workflow_engine(config["engine"] | own)
+    own = {key: c[key] for key in CONDITION_KEYS if key in c}
+    return workflow_engine(config["engine"] | c.get("engine", {}) | own)
 
 
 def check_conditions_and_roles():
@@ -167,6 +171,11 @@ def check_engine_section():
     if per_condition:
         raise ValueError(f"config engine.{per_condition[0]}: set per condition (conditions: mu, model, "
                          "protocol), not in the engine section")
+    for c in config["conditions"]:
+        own = sorted(set(c.get("engine", {})) & set(CONDITION_KEYS))
+        if own:
+            raise ValueError(f"config conditions: {c['name']}.engine.{own[0]}: a key of the condition itself "
+                             f"({c['name']}.{own[0]}), not of its engine section")
 
 
 def fit_windows():
@@ -230,6 +239,28 @@ def rolling_sensitivity():
 ROLLING_SENSITIVITY = rolling_sensitivity()
 
 
+def protocol_tests():
+    """{condition: (role condition, N, choice)} for each condition outside the roles with an
+    `engine:` section of its own whose other engine parameters are a role's condition's: a
+    test of the protocol choices that section sets ("key: value, ..."), against that role
+    at the condition's largest N ("What could make nu ~ 1" in claims.md)."""
+    found = {}
+    for c in config["conditions"]:
+        name, own = c["name"], c.get("engine", {})
+        if not own or name in ROLES.values():
+            continue
+        rest = {key: value for key, value in ENGINE[name].items() if key not in own}
+        for reference in ROLES.values():
+            if reference in ENGINE and rest == {k: v for k, v in ENGINE[reference].items() if k not in own}:
+                choice = ", ".join(f"{key}: {json.dumps(value)}" for key, value in own.items())  # YAML's spelling
+                found[name] = (reference, max(condition_sizes(name)), choice)
+                break
+    return found
+
+
+PROTOCOL_TESTS = protocol_tests()
+
+
 def plugin_digest():
     from engine.build_plugin import source_digest
 
@@ -275,6 +306,10 @@ def figure_inputs():
     available["protocol_trace"] = {name: packing_path(name, max(condition_sizes(name)), 1) for name in CONDITIONS}
     available["structure_compression"] = {name: structure_path(name, max(condition_sizes(name)))
                                           for name in CONDITIONS}
+    if PROTOCOL_TESTS:
+        available["protocol_tests"] = {
+            **{f"test_{c}": ensemble_path(c, n) for c, (_, n, _) in PROTOCOL_TESTS.items()},
+            **{f"reference_{c}": ensemble_path(r, n) for c, (r, n, _) in PROTOCOL_TESTS.items()}}
     if len(SIZES) >= 2:
         available["finite_size"] = {"exponents": summary_path("exponents.csv")}
     else:

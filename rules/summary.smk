@@ -59,6 +59,9 @@ else:
             # the rolling-convention sensitivity: each such condition and the role condition it varies, at its N
             **{f"rolling_{c}": ensemble_path(c, n) for c, (_, n) in ROLLING_SENSITIVITY.items()},
             **{f"rolling_reference_{c}": ensemble_path(r, n) for c, (r, n) in ROLLING_SENSITIVITY.items()},
+            # the tests of a protocol choice: each and the role condition it varies, at its N
+            **{f"test_{c}": ensemble_path(c, n) for c, (_, n, _) in PROTOCOL_TESTS.items()},
+            **{f"test_reference_{c}": ensemble_path(r, n) for c, (r, n, _) in PROTOCOL_TESTS.items()},
             code=table_code("claims"),
         output:
             report(summary_path("claims.md"), category="Tables", caption="../docs/report/claims.rst"),
@@ -68,6 +71,7 @@ else:
             low_shells=nu_shells(max(SIZES)),
             roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
             rolling_sensitivity={c: r for c, (r, _) in ROLLING_SENSITIVITY.items()},
+            protocol_tests={c: [r, choice] for c, (r, _, choice) in PROTOCOL_TESTS.items()},
         log:
             f"{RESULTS}/logs/tables/claims.log",
         benchmark:

@@ -8,6 +8,8 @@
 #              ensembles first (a first result within the run)
 #   N16000-1   frictional_A and frictionless at N = 16000, seeds alternating (A1, F1, A2, ...)
 #   N16000-2   switch and frictional_B at N = 16000, seeds alternating
+#   protocol-tests  the tests of the protocol's unstated choices (the test_* conditions) at
+#              N = 2048, seed by seed, two packings at a time on one rank each
 #   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
 #   finished (and committed) after ~30 min rather than two after ~1 h.
 # The finished packing files are committed every 10 minutes (scripts/commit_reference.sh),
@@ -17,10 +19,15 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 stage=all
 case "${1:-}" in
-  all|N16000-1|N16000-2) stage=$1; shift ;;
+  all|N16000-1|N16000-2|protocol-tests) stage=$1; shift ;;
   -*|"") ;;
-  *) echo "reference_study.sh: unknown stage '$1' (all, N16000-1, N16000-2)" >&2; exit 2 ;;
+  *) echo "reference_study.sh: unknown stage '$1' (all, N16000-1, N16000-2, protocol-tests)" >&2; exit 2 ;;
 esac
+# a session that ended mid-packing leaves Snakemake's lock behind; with no other Snakemake
+# running here, it is stale, and every packing would otherwise fail at once
+if ! pgrep -f "snakemake .*--configfile config/reference.yaml" > /dev/null; then
+  ./study.sh --unlock --configfile config/reference.yaml > /dev/null
+fi
 scripts/commit_reference.sh 600 &
 committer=$!
 trap 'kill "$committer" 2>/dev/null || true' EXIT
@@ -44,10 +51,27 @@ paper_scale_packings() {
   scripts/commit_reference.sh once
 }
 
+# the test_* conditions of config/reference.yaml at N = 2048, one seed of every test after
+# another (seed 1 of each first), two packings at a time on one rank each
+protocol_test_packings() {
+  local seed condition targets=()
+  local conditions
+  conditions=$(sed -n 's/^  - {name: \(test_[A-Za-z0-9_]*\),.*/\1/p' config/reference.yaml)
+  for seed in 1 2 3 4 5 6 7 8; do
+    for condition in $conditions; do
+      targets+=("results/reference/packings/${condition}/N2048/seed${seed}.nc")
+    done
+  done
+  ./study.sh "${targets[@]}" --cores 2 "${extra[@]}" --configfile config/reference.yaml \
+    || echo "$(date -u +%FT%TZ) a protocol-test packing failed: see its log under results/reference/logs/packing"
+  scripts/commit_reference.sh once
+}
+
 extra=("$@")
 case "$stage" in
   N16000-1) paper_scale_packings frictional_A frictionless; exit 0 ;;
   N16000-2) paper_scale_packings switch frictional_B; exit 0 ;;
+  protocol-tests) protocol_test_packings; exit 0 ;;
 esac
 first=()
 for condition in frictional_A frictional_B frictionless switch; do

@@ -14,11 +14,11 @@ from analysis.verdicts import (
     SUPPORTED,
     UNDECIDED,
     anomalous_pressure,
-    convention_insensitive,
     difference,
     dilute_density_excess,
     exponent_near,
     identity_violations,
+    leaves_nu_unchanged,
     off_diagonal_blocks_vanish,
     positive_exponent,
 )
@@ -139,8 +139,11 @@ def test_dilute_density_excess(interval, pairs, verdict):
     ((0.0, -0.1, 0.1, 3), UNDECIDED),  # too few pairs
     ((0.0, float("nan"), float("nan"), 8), UNDECIDED),  # no finite bootstrap draw
 ])
-def test_convention_insensitive(contrast, verdict):
-    assert convention_insensitive(contrast, "claim", "supported (a); supported (b)").verdict == verdict
+def test_leaves_nu_unchanged(contrast, verdict):
+    v = leaves_nu_unchanged(contrast, "claim", "supported (a); supported (b)", subject="the damping")
+    assert v.verdict == verdict
+    if verdict == CONTRADICTED:
+        assert "the damping changes ν" in v.reason
 
 
 def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
@@ -188,3 +191,50 @@ def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
     assert abs(delta - 1) < 0.05 and high - low < 0.1 and "**contradicted**" in rows["steep"]
     assert "3 pairs" in rows["few"] and "**undecided**" in rows["few"]
     assert "no seed the two ensembles share" in rows["none"]
+
+
+def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
+    """The claims' "What could make ν ≈ 1" section on synthetic ensembles of known answer:
+    the same packings (a choice that changes nothing: Δν = 0, supported, low-k ratio 1);
+    every stress component doubled (C ×4 at every k: ν unchanged, supported, ratio 4);
+    C_11 steepened by k^-1 (ν larger by 1 in every pair: the choice moves ν, contradicted)."""
+    from analysis.ensemble import ensemble_dataset
+    from analysis.summary import low_k_ratio, protocol_test_lines
+    from formats.ensemble import read_ensemble
+    from test_ensemble import RADII, spectra
+
+    samples = spectra(8, seed=5)
+
+    def ensemble(name: str, factor_of_k=None) -> xr.Dataset:
+        chosen = []
+        for seed, ds in enumerate(samples, start=1):
+            ds = ds.copy(deep=True)
+            ds.attrs["seed"] = seed
+            if factor_of_k is not None:
+                k = np.hypot(*np.meshgrid(ds["kx"].values, ds["ky"].values, indexing="ij"))
+                factor = factor_of_k(k)
+                for var in ds.data_vars:
+                    if {"kx", "ky"} <= set(ds[var].dims):
+                        ds[var] = ds[var] * xr.DataArray(factor, dims=("kx", "ky"))
+            chosen.append(ds)
+        path = tmp_path / f"{name}.nc"
+        ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+                         resamples=200).to_netcdf(path)
+        return read_ensemble(path)
+
+    reference = ensemble("reference")
+    same, doubled = ensemble("same"), ensemble("doubled", lambda k: np.full_like(k, 2.0))
+    steep = ensemble("steep", lambda k: np.where(k > 0, 1.0 / np.where(k > 0, k, 1.0), 1.0) ** 0.5)
+    assert low_k_ratio(same, reference)[0] == pytest.approx(1.0, abs=1e-12)
+    assert low_k_ratio(doubled, reference)[0] == pytest.approx(4.0, rel=1e-9)
+    lines = protocol_test_lines({"t_same": (same, reference, "frictional_A", "spin_drag: False"),
+                                 "t_doubled": (doubled, reference, "frictional_A", "target_pressure: 100"),
+                                 "t_steep": (steep, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
+    text = "\n".join(lines)
+    assert "## What could make ν ≈ 1" in text
+    claims = {line.split(" leaves ν")[0].strip("| "): line for line in lines if " leaves ν as it is: t_" in line}
+    assert "**supported**" in claims["spin_drag: False"] and "8 pairs" in claims["spin_drag: False"]
+    assert "**supported**" in claims["target_pressure: 100"]
+    assert "**contradicted**" in claims["relaxation: fixed"] and "the choice changes ν" in claims["relaxation: fixed"]
+    ratios = {line.split("|")[1].strip(): line.split("|")[5] for line in lines if line.startswith("| t_")}
+    assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("4.00 ±")

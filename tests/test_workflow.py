@@ -27,7 +27,7 @@ OUTPUTS = [
     *[f"results/figures/{name}.{ext}" for name in (
         "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
         "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol",
-        "protocol_trace", "structure_compression")
+        "protocol_trace", "structure_compression", "protocol_tests")
       for ext in ("pdf", "png")],
 ]
 
@@ -348,6 +348,52 @@ def test_a_reduced_sensitivity_condition_runs_its_own_sizes_and_seeds(project):
     assert "results/packings/frictional_A/N32/seed3.nc" in out  # the others keep the study's sizes and samples
 
 
+def test_a_condition_with_engine_values_of_its_own_runs_them_alone(project):
+    """A protocol test: a condition's `engine:` values reach its packings (over the study's
+    engine section), and no other condition's; the claims compare it with the role whose
+    other parameters it shares (frictional_A); one that differs from every role beyond its
+    section is no test."""
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["engine"] = {"global_damping": 2.0}
+    study["conditions"].append({"name": "literal", "mu": 1.0, "model": "A", "protocol": "standard",
+                                "engine": {"final_state": "as_relaxed", "spin_drag": False, "relaxation": "fixed"},
+                                "samples": 2})
+    study["conditions"].append({"name": "other", "mu": 0.5, "model": "A", "protocol": "standard",
+                                "engine": {"spin_drag": False}, "samples": 2})
+    (project / "own_engine.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "-p", "--configfile", "own_engine.yaml")
+    out = result.stdout
+
+    def engine_of(path):
+        return json.loads(re.search(r"--engine-json '([^']*)'[^\n]*--out " + re.escape(path), out).group(1))
+
+    literal = engine_of("results/packings/literal/N64/seed1.nc")
+    assert literal["final_state"] == "as_relaxed" and literal["spin_drag"] is False
+    assert literal["relaxation"] == "fixed" and literal["global_damping"] == 2.0  # the study's section still applies
+    standard = engine_of("results/packings/frictional_A/N64/seed1.nc")
+    assert standard["final_state"] == "balanced" and standard["spin_drag"] is True
+    assert standard["relaxation"] == "adaptive" and standard["global_damping"] == 2.0
+    claims = out[out.index("rule claims:"):]
+    claims = claims[:claims.index("output:")]
+    assert "results/ensembles/literal/N64.nc" in claims and "results/ensembles/frictional_A/N64.nc" in claims
+    assert "results/ensembles/other/N64.nc" not in claims
+
+
+@pytest.mark.parametrize("engine,message", [
+    ({"mu": 0.5}, "config conditions: own.engine.mu: a key of the condition itself"),
+    ({"rolling": "paper"}, "config conditions: own.engine.rolling: a key of the condition itself"),
+    ({"final_state": "moving"}, "engine.final_state = 'moving': expected one of balanced, as_relaxed"),
+    ({"spin_drag": "no"}, "engine.spin_drag = 'no': expected true or false"),
+])
+def test_a_bad_engine_value_of_a_condition_is_refused_before_any_job(project, engine, message):
+    study = yaml.safe_load((project / "config" / "ci.yaml").read_text())
+    study["conditions"].append({"name": "own", "mu": 1.0, "model": "A", "protocol": "standard", "engine": engine})
+    (project / "bad.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(project, "-n", "--configfile", "bad.yaml", check=False)
+    assert result.returncode != 0 and message in result.stdout + result.stderr
+    assert not (project / "results").exists()
+
+
 @pytest.mark.parametrize("condition,message", [
     ({"name": "x", "mu": 1.0, "model": "A", "protocol": "standard", "sizes": [128]},
      "config conditions: x.sizes holds N = 128, not one of the study's sizes [32, 64]"),
@@ -395,13 +441,16 @@ def test_ci_study_end_to_end(project):
     snakemake(project, "--configfile", "config/ci.yaml")
     for path in OUTPUTS:
         assert (project / path).stat().st_size > 0, path
-    assert len(list((project / "results" / "packings").rglob("*.nc"))) == 12
+    # the four roles' 3 seeds and the protocol test's 2, whose packings are taken as relaxed
+    assert len(list((project / "results" / "packings").rglob("*.nc"))) == 14
     claims = (project / "results" / "summary" / "claims.md").read_text()
-    assert claims.count("| **") >= 12 and "The paper's anomaly" in claims
-    assert "12 of 12 packings pass." in claims  # analysis.packing_checks, on every packing
+    assert claims.count("| **") >= 13 and "The paper's anomaly" in claims
+    assert "14 of 14 packings pass." in claims  # analysis.packing_checks, on every packing
+    assert "## What could make ν ≈ 1" in claims and "test_literal_schedule against frictional_A" in claims
     with open(project / "results" / "summary" / "packings.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert {row["checks"] for row in rows} == {"ok"}
+    assert {row["final_state"] for row in rows if "test_literal_schedule" in row["path"]} == {"as_relaxed"}
     assert {row["engine_code"] for row in rows} == {engine_code_digest()}  # one engine made them all: this one
     # nothing to do a second time
     again = snakemake(project, "-n", "--configfile", "config/ci.yaml")
@@ -424,9 +473,9 @@ def test_ci_study_end_to_end(project):
         assert re.search(rf"^{rule} +1$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
     for rule in ("packing", "spectrum", "ensemble", "figure"):
         assert f"rule {rule}:" not in touched.stdout, rule
-    # editing the ensembles' library code remakes the 4 ensembles (and what reads them), no
-    # spectrum and no packing; editing the spectra's remakes the 12 spectra, no packing
-    for edited, rule, count in (("diagnostics", "ensemble", 4), ("balance", "spectrum", 12)):
+    # editing the ensembles' library code remakes the 5 ensembles (and what reads them), no
+    # spectrum and no packing; editing the spectra's remakes the 14 spectra, no packing
+    for edited, rule, count in (("diagnostics", "ensemble", 5), ("balance", "spectrum", 14)):
         touched = dry_run_with_edit(project, project / "src" / "analysis" / f"{edited}.py",
                                     lambda text: text + "# edited\n")
         assert re.search(rf"^{rule} +{count}$", touched.stdout, re.MULTILINE), touched.stdout[-2000:]
@@ -439,7 +488,7 @@ def test_ci_study_end_to_end(project):
     # an edit of config/engine.yaml reruns every packing (and only what follows from them)
     edited = dry_run_with_edit(project, project / "config" / "engine.yaml",
                                lambda text: text.replace("target_pressure: 10.0", "target_pressure: 20.0"))
-    assert re.search(r"^packing +12$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
+    assert re.search(r"^packing +14$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
     restored = snakemake(project, "-n", "--configfile", "config/ci.yaml").stdout
     assert not re.search(r"^packing +\d+$", restored, re.MULTILINE)  # restored: the packings stand
     # a changed plugin digest (any edit of the C++ sources changes it: test_code_digest)
@@ -447,7 +496,7 @@ def test_ci_study_end_to_end(project):
     edited = dry_run_with_edit(project, project / "rules" / "common.smk",
                                lambda text: text.replace("PLUGIN_DIGEST = plugin_digest()",
                                                          'PLUGIN_DIGEST = plugin_digest() + "-edited"'))
-    assert re.search(r"^packing +12$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
+    assert re.search(r"^packing +14$", edited.stdout, re.MULTILINE), edited.stdout[-3000:]
     assert "Params have changed" in edited.stdout + edited.stderr
 
 
@@ -490,8 +539,8 @@ def test_tiny_benchmark_target_end_to_end(project):
     stock, plugin_a, plugin_b = tables["throughput_1rank"]
     assert float(stock["ratio_to_stock"]) == 1.0 and float(plugin_a["atom_steps_per_second"]) > 0
     rules = {row["rule"]: row for row in tables["study_rules"]}
-    assert int(rules["packing"]["jobs"]) == 12 and float(rules["packing"]["wall_total_s"]) > 0
-    assert int(rules["figures"]["jobs"]) == 11 and int(rules["tables"]["jobs"]) == 4
+    assert int(rules["packing"]["jobs"]) == 14 and float(rules["packing"]["wall_total_s"]) > 0
+    assert int(rules["figures"]["jobs"]) == 12 and int(rules["tables"]["jobs"]) == 4
     summary = (bench / "summary.md").read_text()
     assert "## Timestep" in summary and "gran/hertz/history" in summary
     # adaptive against fixed, seed-paired and as ensembles, each with a verdict against its margin

@@ -11,6 +11,14 @@ a result must pass (every committed packing does), from the file alone:
   compression stage strains by > 0;
 * the run ended with its final relaxation (the trace's last row is ``final``).
 
+A packing taken as relaxed (``engine_final_state = "as_relaxed"``: the first relaxed
+state in the target window, moving, with no final relaxation) is held to what such a
+state is: its residuals are reported (:func:`balance_report`), not required; its trace
+ends with that relaxation; its contacts push elastically (Delta > 0: a separating
+contact's damping may outweigh its spring) and obey the Coulomb bound on the force the
+contact law caps, mu times the elastic normal force k_n' sqrt(Delta R_ij) Delta under
+``coulomb_cap: elastic``.
+
 And one check of the engine that wrote the file (``stale_rollback_rows``): each rollback
 row of the trace records the restored state, i.e. the state its undone stage started
 from.  Earlier engines read their monitors from a stale thermo output after a rollback,
@@ -51,25 +59,55 @@ def accepted_stages(ds: xr.Dataset) -> list:
     return kept
 
 
+def taken_as_relaxed(ds: xr.Dataset) -> bool:
+    """Whether the packing is a relaxed state taken as it is (``final_state: as_relaxed``)."""
+    return str(ds.attrs.get("engine_final_state", "balanced")) == "as_relaxed"
+
+
+def balance_report(ds: xr.Dataset) -> str:
+    """The packing's residuals against the engine's tolerance, in one line."""
+    return (f"max_force_residual = {float(ds.attrs['max_force_residual']):.3g}, max_torque_residual = "
+            f"{float(ds.attrs['max_torque_residual']):.3g} (final_force_tolerance = "
+            f"{float(ds.attrs['engine_final_force_tolerance']):.3g}; final_state = "
+            f"{ds.attrs.get('engine_final_state', 'balanced')})")
+
+
+def elastic_normal_force(ds: xr.Dataset) -> np.ndarray:
+    """k_n' sqrt(Delta R_ij) Delta of each contact, Eq. (forces) without its damping term [force]."""
+    radius = ds["radius"].values
+    r_i, r_j = radius[ds["contact_i"].values], radius[ds["contact_j"].values]
+    overlap = ds["overlap"].values
+    return float(ds.attrs["kn"]) * np.sqrt(overlap * r_i * r_j / (r_i + r_j)) * overlap
+
+
 def packing_problems(ds: xr.Dataset) -> list[str]:
     """What makes ``ds`` (a packing file) not a valid packing of the protocol; [] if nothing."""
     problems = []
+    as_relaxed = taken_as_relaxed(ds)
     tolerance = float(ds.attrs["engine_final_force_tolerance"])
     for name in ("max_force_residual", "max_torque_residual"):
-        if not float(ds.attrs[name]) <= tolerance:
+        if not as_relaxed and not float(ds.attrs[name]) <= tolerance:
             problems.append(f"{name} = {float(ds.attrs[name]):.3g} > final_force_tolerance = {tolerance:.3g}")
     force = ds["force"].values
     if len(force):
         f_n, f_t = contact_components(ds["branch"].values, force)
         roundoff = ROUNDOFF * np.linalg.norm(force, axis=1)
-        if not np.all(f_n > 0):
-            problems.append(f"{int(np.sum(f_n <= 0))} contact(s) with F_n <= 0")
-        excess = np.abs(f_t) - float(ds.attrs["mu"]) * f_n - roundoff
+        if as_relaxed:
+            pushing, what = ds["overlap"].values, "Delta <= 0"
+            capped = (elastic_normal_force(ds) if str(ds.attrs.get("engine_coulomb_cap", "elastic")) == "elastic"
+                      else f_n)
+        else:
+            pushing, what, capped = f_n, "F_n <= 0", f_n
+        if not np.all(pushing > 0):
+            problems.append(f"{int(np.sum(pushing <= 0))} contact(s) with {what}")
+        excess = np.abs(f_t) - float(ds.attrs["mu"]) * np.maximum(capped, 0.0) - roundoff
         if np.any(excess > 0):
             problems.append(f"{int(np.sum(excess > 0))} contact(s) beyond the Coulomb bound |F_t| <= mu F_n")
     rows = read_trace(ds)
-    if not rows or rows[-1].kind != "final":
-        problems.append("the protocol trace does not end with the final relaxation")
+    last = "relax" if as_relaxed else "final"
+    if not rows or rows[-1].kind != last:
+        problems.append("the protocol trace does not end with the relaxed state taken as the packing" if as_relaxed
+                        else "the protocol trace does not end with the final relaxation")
     strains = [row.log_strain for row in accepted_stages(ds)]
     if any(b < a for a, b in zip(strains, strains[1:], strict=False)):
         problems.append("the cell was expanded: the log strain decreases along the kept stages")

@@ -26,21 +26,25 @@ from .verdicts import (
     UNDECIDED,
     Verdict,
     anomalous_pressure,
-    convention_insensitive,
     difference,
     dilute_density_excess,
     identity_violations,
+    leaves_nu_unchanged,
     paper_verdicts,
 )
 
-PACKING_COLUMNS = ["path", "mu", "model", "protocol", "rolling", "n_particles", "seed", "pressure", "packing_fraction",
-                   "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual", "max_torque_residual",
-                   "n_contacts", "z", "z_no_rattlers", "rattler_fraction", "sliding_fraction", "compression_cycles",
-                   "md_steps", "wall_seconds", "engine_code", "checks", "spectrum"]
-# checks: analysis.packing_checks ("ok" or the problems); engine_code: the file's engine_code_digest
+PACKING_COLUMNS = ["path", "mu", "model", "protocol", "rolling", "final_state", "n_particles", "seed", "pressure",
+                   "packing_fraction", "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual",
+                   "max_torque_residual", "n_contacts", "z", "z_no_rattlers", "rattler_fraction", "sliding_fraction",
+                   "compression_cycles", "md_steps", "wall_seconds", "engine_code", "checks", "spectrum"]
+# checks: analysis.packing_checks ("ok" or the problems; a packing taken as relaxed is not
+# held to the balance tolerance, its residuals stand in their columns); engine_code: the file's engine_code_digest
 STATISTICS = [("jamming_packing_fraction", "φ_J (first jammed state kept)"), ("packing_fraction", "φ at the target"),
               ("z", "z (all disks)"), ("z_no_rattlers", "z without rattlers"), ("rattler_fraction", "rattlers"),
-              ("sliding_fraction", "sliding contacts")]
+              ("sliding_fraction", "sliding contacts"), ("max_force_residual", r"max \|F_i\| / mean contact force"),
+              ("md_steps", "MD steps"), ("wall_seconds", "wall time [s]")]
+# the statistics not printed to fixed decimals (analysis.summary.packing_statistics_lines)
+SIGNIFICANT = {"max_force_residual": ".2g", "md_steps": ".3g", "wall_seconds": ".3g"}
 EXPONENT_COLUMNS = ["mu", "model", "protocol", "n_particles", "n_samples", "nu", "nu_low", "nu_high",
                     "nu_block", "nu_block_low", "nu_block_high", "eta", "eta_low", "eta_high",
                     "torque_alpha", "torque_alpha_low", "torque_alpha_high", "nu_plus_eta",
@@ -67,7 +71,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
         problems = packing_problems(ds)
         rows.append(packing_statistics(ds) | {"checks": "; ".join(problems) if problems else "ok",
                      "path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
-                     "rolling": attrs["engine_rolling"],
+                     "rolling": attrs["engine_rolling"], "final_state": attrs.get("engine_final_state", "balanced"),
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
@@ -128,19 +132,70 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Datase
              "can, and the unpaired difference of the whole ensembles is given too).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
     for condition, (changed, standard, reference) in sensitivity.items():
-        contrast = paired_nu_block_difference(changed, standard, confidence, resamples)
         n = int(changed.attrs["n_particles"])
         claim = f"the rolling convention leaves ν as it is: {condition} against {reference}, N = {n}"
-        if contrast is None:
-            lines.append(f"| {claim} | no seed the two ensembles share | — | — | — |")
-            continue
-        anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name}, "
-                            f"{int(ds.attrs['n_samples'])} samples)"
-                            for name, ds in ((reference, standard), (condition, changed)))
-        v = convention_insensitive(contrast, claim, anomaly)
-        unpaired = difference(dict(changed.attrs), dict(standard.attrs), "nu_block", "ν_block", claim, 1.0).statistic
-        lines.append(f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |")
+        lines.append(_nu_change_row(claim, "the convention", (condition, changed), (reference, standard),
+                                    confidence, resamples))
     return lines
+
+
+def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], standard: tuple[str, xr.Dataset],
+                   confidence: float, resamples: int) -> str:
+    """A claims row: ``subject`` leaves nu_block as it is (analysis.verdicts.leaves_nu_unchanged),
+    the (name, ensemble) ``changed`` seed-paired with ``standard``, the unpaired difference
+    of the whole ensembles beside it."""
+    (condition, a), (reference, b) = changed, standard
+    contrast = paired_nu_block_difference(a, b, confidence, resamples)
+    if contrast is None:
+        return f"| {claim} | no seed the two ensembles share | — | — | — |"
+    anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name}, "
+                        f"{int(ds.attrs['n_samples'])} samples)" for name, ds in ((reference, b), (condition, a)))
+    v = leaves_nu_unchanged(contrast, claim, anomaly, subject)
+    unpaired = difference(dict(a.attrs), dict(b.attrs), "nu_block", "ν_block", claim, 1.0).statistic
+    return f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |"
+
+
+def low_k_ratio(changed: xr.Dataset, reference: xr.Dataset, shells: int = 2) -> tuple[float, float]:
+    """The mean C_ring_11 over the lowest ``shells`` shells of ``changed`` over the same mean
+    of ``reference`` [1], with its standard error (errors of the two independent ensembles,
+    each from its shells' standard errors)."""
+    def mean_and_error(ds: xr.Dataset) -> tuple[float, float]:
+        c = ds["C_radial_shell"].values[0, 0, :shells]
+        e = ds["C_radial_shell_error"].values[0, 0, :shells]
+        return float(np.mean(c)), float(np.sqrt(np.sum(e**2)) / len(c))
+
+    (a, ea), (b, eb) = mean_and_error(changed), mean_and_error(reference)
+    ratio = a / b
+    return ratio, ratio * float(np.hypot(ea / a, eb / b))
+
+
+def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]], confidence: float,
+                        resamples: int) -> list[str]:
+    """Markdown: "What could make ν ≈ 1": for each test of a protocol choice the paper
+    leaves open (``tests``: condition -> (its ensemble, the role condition's ensemble at
+    the same N, that condition's name, the choice in words)), whether the choice moves
+    nu_block by half the paper's nu or more, seed-paired, with the low-k C_ring_11 ratio, the
+    spread of the samples' pressures and the balance of the test ensemble beside it."""
+    lines = ["", "## What could make ν ≈ 1: the protocol's unstated choices", "",
+             "Each test changes one choice the paper leaves open and is seed-paired with the condition it "
+             "varies (the same start states). A verdict 'supported' says the choice leaves ν as it is (the "
+             "paired interval excludes any change of 0.5, half the paper's ν); 'contradicted' says it moves ν "
+             "by 0.5 or more. The ensembles' own verdicts on ν ≈ 1 are in the measured column; the packing "
+             "statistics and the diagnostics below list the tests too.", "",
+             "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
+    extra = ["", "| test | choice | N | ν_block | low-k C̊₁₁ / reference (shells 1–2) | P spread | "
+             r"balance: max \|C̊₁₁ − C̊₁₂\| / C̊₁₁ over the ν window |", "|---|---|---|---|---|---|---|"]
+    for condition, (changed, standard, reference, choice) in tests.items():
+        n = int(changed.attrs["n_particles"])
+        claim = f"{choice} leaves ν as it is: {condition} against {reference}, N = {n}"
+        lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard), confidence,
+                                    resamples))
+        a = changed.attrs
+        ratio, error = low_k_ratio(changed, standard)
+        extra.append(f"| {condition} | {choice} | {n} | {a['nu_block']:.2f} [{a['nu_block_low']:.2f}, "
+                     f"{a['nu_block_high']:.2f}] | {ratio:.2f} ± {error:.2f} | {100 * a['pressure_spread']:.2f} % | "
+                     f"{a['balance_max_relative']:.2g} |")
+    return lines + extra
 
 
 def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, int], confidence: float,
@@ -167,21 +222,21 @@ def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, i
     return dilute_density_excess(log_ratio, phi, shells)
 
 
-def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_particles: int,
+def packing_statistics_lines(packings_csv: Path, entries: list[tuple[str, str, int]],
                              confidence: float) -> list[str]:
-    """Markdown: the packing statistics of each role at ``n_particles`` (means with
-    Student-t intervals over packings), then the published values to compare with."""
+    """Markdown: the packing statistics of each (label, condition, N) of ``entries`` (means
+    with Student-t intervals over packings), then the published values to compare with."""
     table = read_csv(packings_csv)
     pct = f"{100 * confidence:.0f}%"
-    lines = ["", f"## Packing statistics (N = {n_particles}, means with {pct} intervals over packings)", "",
+    lines = ["", f"## Packing statistics (means with {pct} intervals over packings)", "",
              "φ_J is φ of the first jammed relaxed state kept: it lies on the grid of compression stages "
              "(Δφ ≈ 0.008 near φ = 0.8 with stages of 5·10⁻³ strain), so it is an upper bound on the jamming "
              "point, to that resolution. Rattlers: removed iteratively, fewer than 3 contacts for μ = 0 and "
              "fewer than 2 with friction. Sliding: |F_t| ≥ (1 − 10⁻⁶) μ|F_n| (model B approaches the limit "
              "smoothly, so it counts the contacts within ~10⁻³ of it in Δt/t*).", "",
-             "| condition | packings | " + " | ".join(label for _, label in STATISTICS) + " |",
-             "|---|---|" + "---|" * len(STATISTICS)]
-    for role_name, condition in roles.items():
+             "| condition | N | packings | " + " | ".join(label for _, label in STATISTICS) + " |",
+             "|---|---|---|" + "---|" * len(STATISTICS)]
+    for role_name, condition, n_particles in entries:
         rows = [r for r in table if Path(r["path"]).parts[-3] == condition and int(r["n_particles"]) == n_particles]
         if not rows:
             continue
@@ -191,9 +246,11 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
             mean, low, high = mean_interval(values, confidence)
             if column.endswith("fraction"):  # a fraction's interval stays within [0, 1]
                 low, high = max(low, 0.0), min(high, 1.0)
-            digits = 4 if "packing_fraction" in column else 3
-            cells.append(f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]")
-        lines.append(f"| {condition} ({role_name}) | {len(rows)} | " + " | ".join(cells) + " |")
+            elif column in SIGNIFICANT:  # positive quantities
+                low = max(low, 0.0)
+            form = SIGNIFICANT.get(column, ".4f" if "packing_fraction" in column else ".3f")
+            cells.append(f"{mean:{form}} [{low:{form}}, {high:{form}}]")
+        lines.append(f"| {condition} ({role_name}) | {n_particles} | {len(rows)} | " + " | ".join(cells) + " |")
     lines += ["", "Published values at jamming onset (P → 0, rattlers removed) for frictionless 50:50 bidisperse "
               "disks of diameter ratio 1.4, as here, and an approximate range for frictional disks from "
               "compression protocols (other size distributions and protocols: a guide, not a test; "
@@ -202,7 +259,8 @@ def packing_statistics_lines(packings_csv: Path, roles: dict[str, str], n_partic
     lines += [f"- {mu}: {values} — {source}" for mu, (values, source) in LITERATURE.items()]
     failing = [r for r in table if r.get("checks", "ok") != "ok"]
     lines += ["", f"Packing checks (analysis.packing_checks: balance within the final tolerance, the Coulomb "
-              f"bound, compression only, a final relaxation): {len(table) - len(failing)} of {len(table)} "
+              f"bound, compression only, a final relaxation; a packing taken as relaxed is held to all but the "
+              f"balance and the final relaxation): {len(table) - len(failing)} of {len(table)} "
               "packings pass" + ("." if not failing else "; failing:"), ""]
     lines += [f"- {r['path']}: {r['checks']}" for r in failing]
     return lines
@@ -265,14 +323,16 @@ def diagnostics_lines(checked: list[tuple[str, xr.Dataset]]) -> list[str]:
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
                     structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
                     packings_csv: Path | None = None,
-                    sensitivity: dict[str, tuple[Path, Path, str]] | None = None) -> None:
+                    sensitivity: dict[str, tuple[Path, Path, str]] | None = None,
+                    tests: dict[str, tuple[Path, Path, str, str]] | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
     ``ensembles``: condition name -> ensemble file; ``roles``: frictional, frictional_B,
     frictionless, switch -> condition name; ``sensitivity``: the conditions that differ
     from a role's condition only in the rolling convention -> (their ensemble at their
-    largest N, that condition's at that N, its name)."""
+    largest N, that condition's at that N, its name); ``tests``: the tests of a protocol
+    choice -> (their ensemble, the role condition's at that N, its name, the choice)."""
     opened: dict[str, xr.Dataset] = {}
 
     def ensemble(path: Path) -> xr.Dataset:  # each file read once (a role's may also be a sensitivity reference)
@@ -283,6 +343,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     data = {condition: ensemble(path) for condition, path in ensembles.items()}
     rolled = {condition: (ensemble(changed), ensemble(reference_path), reference)
               for condition, (changed, reference_path, reference) in (sensitivity or {}).items()}
+    tested = {condition: (ensemble(changed), ensemble(reference_path), reference, choice)
+              for condition, (changed, reference_path, reference, choice) in (tests or {}).items()}
     by_role = {role: data[condition] for role, condition in roles.items()}
     frictional = by_role["frictional"]
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
@@ -331,10 +393,19 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                   f"| {beyond.claim} | {beyond.statistic} | {beyond.test} | **{beyond.verdict}** | {beyond.reason} |"]
     if rolled:
         lines += rolling_sensitivity_lines(rolled, confidence, resamples)
+    if tested:
+        lines += protocol_test_lines(tested, confidence, resamples)
     if packings_csv is not None:
-        sensitivity_roles = {f"rolling sensitivity of {reference}": condition
-                             for condition, (_, _, reference) in rolled.items()}
-        lines += packing_statistics_lines(packings_csv, roles | sensitivity_roles, max(sizes), confidence)
+        entries = [(role, condition, max(sizes)) for role, condition in roles.items()]
+        role_of = {condition: role for role, condition in roles.items()}
+        varied = ([(name, ds, reference, "rolling sensitivity") for name, (ds, _, reference) in rolled.items()]
+                  + [(name, ds, reference, "test") for name, (ds, _, reference, _) in tested.items()])
+        for name, ds, reference, kind in varied:  # each beside its reference at its N
+            n = int(ds.attrs["n_particles"])
+            if (role_of[reference], reference, n) not in entries:
+                entries.append((role_of[reference], reference, n))
+            entries.append((f"{kind} of {reference}", name, n))
+        lines += packing_statistics_lines(packings_csv, entries, confidence)
     lines += ["", "## Numerical checks (identities of Eq. mech, exact in every balanced sample; not claims)", "",
               "Largest relative difference over shells of the shell-averaged radial entries (the off-diagonal "
               "ones relative to √(C̊₁₁ C̊₃₃), their Cauchy–Schwarz bound; the off-diagonal claim above "
@@ -343,6 +414,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
               "|---|---|---|---|---|---|---|---|"]
     checked = [(f"{roles[role]} ({role})", ds) for role, ds in by_role.items()]
     checked += [(f"{condition} (rolling sensitivity)", ds) for condition, (ds, _, _) in rolled.items()]
+    checked += [(f"{condition} (test)", ds) for condition, (ds, _, _, _) in tested.items()]
     for label, ds in checked:
         checks = identity_violations(ds["C_radial_shell"].values)
         lines.append(f"| {label} | {ds.attrs.get('n_particles')} | {checks['C11 vs C22']:.2g} | "

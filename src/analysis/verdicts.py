@@ -158,13 +158,16 @@ def paired_difference(contrast: tuple[float, float, float, int], symbol: str, cl
     return _signed_difference(claim, statistic, test, delta, low, high, expected_sign)
 
 
-def convention_insensitive(contrast: tuple[float, float, float, int], claim: str, anomaly: str) -> Verdict:
-    """A convention of the contact law (the rolling law, Eq. rotation against LAMMPS's)
-    leaves nu_block as it is, an equivalence test on the seed-paired difference (value,
-    low, high, pairs): supported where the interval lies within +-SMALLEST_ANOMALY (it
-    excludes any change worth the name, even if it also excludes 0), contradicted where it
-    lies beyond (it excludes every smaller change), else undecided; ``anomaly``: the two
-    ensembles' own anomaly verdicts, for the statistic."""
+def leaves_nu_unchanged(contrast: tuple[float, float, float, int], claim: str, anomaly: str,
+                        subject: str = "the convention") -> Verdict:
+    """A choice (``subject``: a convention of the contact law, the rolling law of Eq.
+    rotation against LAMMPS's; or a choice of the protocol the paper leaves open) leaves
+    nu_block as it is, an equivalence test on the seed-paired difference (value, low,
+    high, pairs): supported where the interval lies within +-SMALLEST_ANOMALY (it excludes
+    any change worth the name, even if it also excludes 0), contradicted where it lies
+    beyond (it excludes every smaller change: the choice moves nu by half the paper's nu or
+    more), else undecided; ``anomaly``: the two ensembles' own anomaly verdicts, for the
+    statistic."""
     delta, low, high, pairs = contrast
     margin = SMALLEST_ANOMALY
     statistic = _text("Δν_block", delta, low, high) + f" (seed-paired, {pairs} pairs); anomaly verdicts: {anomaly}"
@@ -176,7 +179,7 @@ def convention_insensitive(contrast: tuple[float, float, float, int], claim: str
     small = " (a small change is significant)" if low > 0 or high < 0 else ""
     return _equivalence_verdict(claim, statistic, test, (low, high), 0.0, margin, {
         SUPPORTED: f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}",
-        CONTRADICTED: f"the interval excludes every change smaller than {margin:g}: the convention changes ν",
+        CONTRADICTED: f"the interval excludes every change smaller than {margin:g}: {subject} changes ν",
         UNDECIDED: f"the interval holds changes both below and above {margin:g}"})
 
 

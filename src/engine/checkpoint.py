@@ -19,11 +19,18 @@ import numpy as np
 from .lammps_system import write_restart
 from .state import Snapshot
 
+# engine parameters added after checkpoints existed, with the value that does what the
+# engine did before them: at that value a parameter is left out of the fingerprint, so a
+# checkpoint written before it existed is resumed by the same run
+NEUTRAL_LATER_PARAMETERS = {"spin_drag": True, "final_state": "balanced"}
+
 
 def run_fingerprint(params, n_particles: int, seed: int, start=None) -> str:
     """Hash of everything that determines a packing (engine parameters, N, seed, and the
     start state if one is given): a checkpoint is only resumed by the run it was written for."""
-    text = json.dumps({"params": params.as_dict(), "n": n_particles, "seed": seed}, sort_keys=True)
+    values = {key: value for key, value in params.as_dict().items()
+              if key not in NEUTRAL_LATER_PARAMETERS or NEUTRAL_LATER_PARAMETERS[key] != value}
+    text = json.dumps({"params": values, "n": n_particles, "seed": seed}, sort_keys=True)
     digest = hashlib.sha256(text.encode())
     if start is not None:
         digest.update(np.ascontiguousarray(start.positions).tobytes())

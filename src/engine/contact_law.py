@@ -173,3 +173,39 @@ def net_force_and_torque(contacts: Contacts, n_particles: int) -> tuple[np.ndarr
     np.add.at(torque, contacts.i, contacts.torque_on_i)
     np.add.at(torque, contacts.j, contacts.torque_on_j)
     return net, torque
+
+
+def normal_restitution(law: LawParameters, radius_i: float, radius_j: float, impact_speed: float,
+                       mass: float = 1.0) -> float:
+    """Coefficient of restitution of a head-on collision of two free disks of ``mass``
+    under the normal force of Eq. (forces), F_n = sqrt(Delta R_ij) (k_n' Delta +
+    gamma_n' dDelta/dt / 2), from the approach speed ``impact_speed`` [length/time] to the
+    separation speed when the overlap returns to zero (the force is not clipped at zero,
+    as in the plugin and :func:`evaluate_contacts`).
+
+    e depends on gamma_n' and the speed only through gamma_n' v^(1/5) (Kuwabara-Kono
+    scaling of a damping proportional to sqrt(Delta)): 1 - e grows as v^(1/5), so a
+    collision is more elastic the slower it is."""
+    from scipy.integrate import solve_ivp
+
+    if not impact_speed > 0:
+        raise ValueError(f"impact_speed must be > 0, not {impact_speed!r}")
+    reduced_radius = radius_i * radius_j / (radius_i + radius_j)
+    reduced_mass = mass / 2.0
+
+    def motion(_, y):
+        overlap, rate = max(y[0], 0.0), y[1]
+        root = np.sqrt(overlap * reduced_radius)
+        return [rate, -root * (law.kn * overlap + 0.5 * law.gamma_n * rate) / reduced_mass]
+
+    def separated(_, y):
+        return y[0]
+
+    separated.terminal, separated.direction = True, -1
+    # the elastic collision's duration sets the scale: integrate well past it
+    duration = 3.22 * (reduced_mass**2 / (law.kn**2 * reduced_radius * impact_speed)) ** 0.2
+    solution = solve_ivp(motion, (0.0, 10.0 * duration), [0.0, impact_speed], events=separated,
+                         rtol=1e-11, atol=1e-16 * impact_speed, max_step=duration / 200, first_step=duration * 1e-6)
+    if not solution.t_events[0].size:
+        raise RuntimeError("normal_restitution: the disks did not separate (overdamped)")
+    return float(-solution.y_events[0][0][1] / impact_speed)

@@ -1,7 +1,8 @@
-"""The final static measurement of a packing: velocities and spins set to zero, forces
-evaluated in that static state, the contact list rebuilt by the NumPy reference law
-(``engine.contact_law``) from LAMMPS's positions and stored histories, and the exact
-residuals of mechanical equilibrium, Eq. (total)."""
+"""The final measurement of a packing: the contact list rebuilt by the NumPy reference law
+(``engine.contact_law``) from LAMMPS's positions, velocities and stored histories, and the
+exact residuals of mechanical equilibrium, Eq. (total).  A balanced packing is measured
+static (velocities and spins set to zero first); a packing taken as relaxed
+(``final_state: as_relaxed``) as it is, moving."""
 
 from __future__ import annotations
 
@@ -33,6 +34,24 @@ def measure_static_packing(lmp, law: LawParameters) -> StaticPacking:
     system.stop_motion(lmp)
     state = system.read_state(lmp)
     net_force, net_torque = system.read_forces(lmp)
+    return _measured(state, net_force, net_torque, law)
+
+
+def measure_packing_as_relaxed(lmp, law: LawParameters, damping: float, spin_damping: float) -> StaticPacking:
+    """Measure the current state as it is, grains moving: its velocities and spins are
+    kept, its contact forces include their damping terms (Eq. forces at the current
+    relative velocities), and its net force and torque are the contacts' sums, Eq. (total)
+    (LAMMPS's, with the added drag -``damping`` v and -``spin_damping`` w taken back out),
+    so that the residuals measure how far the contact forces are from balance."""
+    system.refresh(lmp)
+    state = system.read_state(lmp)
+    force, torque = system.read_forces(lmp)
+    net_force = force + damping * state.velocities
+    net_torque = torque + spin_damping * state.omegas
+    return _measured(state, net_force, net_torque, law)
+
+
+def _measured(state, net_force: np.ndarray, net_torque: np.ndarray, law: LawParameters) -> StaticPacking:
     pairs = PeriodicCell(state.box).overlapping_pairs(state.positions, state.radii)
     contacts = evaluate_contacts(pairs, state.positions, state.velocities, state.omegas, state.radii,
                                  state.box, state.pair_tangential_displacement(pairs), law)

@@ -49,6 +49,7 @@ class EngineParameters:
     max_overlap: float
     check_every: int
     global_damping: float
+    spin_drag: bool
     initial_packing_fraction: float
     target_pressure: float
     pressure_tolerance: float
@@ -64,6 +65,7 @@ class EngineParameters:
     relaxed_force_tolerance: float
     final_force_tolerance: float
     max_final_relaxation_time: float
+    final_state: str
     final_damping: float
     jamming_pressure: float
     max_cycles: int
@@ -96,7 +98,10 @@ class EngineParameters:
     def spin_damping(self, damping: float) -> float:
         """Drag coefficient on spins [mass length^2/time] that goes with the drag ``damping``
         [mass/time] on velocities: gamma <R^2>/2 (moment of inertia over mass, the two
-        radii weighted alike), so that velocities and spins decay alike."""
+        radii weighted alike), so that velocities and spins decay alike; 0 without
+        ``spin_drag`` (a drag on velocities alone)."""
+        if not self.spin_drag:
+            return 0.0
         return damping * 0.25 * (self.radius_small**2 + self.radius_large**2)
 
     def as_dict(self) -> dict[str, Any]:
@@ -110,6 +115,7 @@ _CHOICES = {
     "rate_measure": ("length", "area"),
     "relaxation": ("fixed", "adaptive"),
     "protocol": ("standard", "friction_switch"),
+    "final_state": ("balanced", "as_relaxed"),
 }
 _NON_NEGATIVE = {"mu", "gamma_n", "gamma_t", "global_damping", "jamming_pressure"}
 _FRACTIONS = {"initial_packing_fraction", "pressure_tolerance", "stage_strain", "timestep_safety"}

@@ -4,7 +4,8 @@ Starting from a dilute random state, the square cell is compressed isotropically
 cycles (a compression stage at the strain rate, then a relaxation stage with the
 paper's "added damping", a viscous drag) until the relaxed packing is jammed at the
 target pressure; the final state is relaxed to mechanical equilibrium and its
-velocities set to zero.
+velocities set to zero (or, with ``final_state: as_relaxed``, the first relaxed state in
+the target window is taken as it is).
 
 Compression only.  The cell is never expanded: the paper's packings are reached by
 compression from below, and frictional packings remember their history.  A stage
@@ -45,7 +46,7 @@ import numpy as np
 from . import lammps_system as system
 from .checkpoint import Checkpoint, run_fingerprint
 from .code_digest import engine_code_digest
-from .final_state import measure_static_packing
+from .final_state import measure_packing_as_relaxed, measure_static_packing
 from .initial_state import random_start, validate_start
 from .params import EngineParameters
 from .progress import Progress, packing_result, time_guide
@@ -495,8 +496,11 @@ class JammingProtocol:
         exact residuals; relax further (within max_final_relaxation_time) if needed.
         None if the state does not settle within that budget, if its residual decays too
         slowly to settle within it (final_relaxation_is_hopeless), or if it leaves the
-        target pressure window."""
+        target pressure window.  With ``final_state: as_relaxed`` the relaxed state in the
+        window is the packing, as it is."""
         p = self.params
+        if p.final_state == "as_relaxed":
+            return self._take_as_relaxed()
         # the balance it seeks is resolved to the coordinates' roundoff: centred, they
         # stay below L/2 (lammps_system.center_cell)
         system.center_cell(self.lmp)
@@ -513,6 +517,15 @@ class JammingProtocol:
         # failed run could mask the error that explains it)
         self._set_damping(p.global_damping)
         return result
+
+    def _take_as_relaxed(self) -> PackingResult:
+        """The first relaxed state in the target window, taken as it is (the paper's
+        schedule read literally: no final relaxation); the trace ends with its relaxation."""
+        self._count_wall_time()
+        damping = self.params.global_damping
+        state = measure_packing_as_relaxed(self.lmp, self.params.law(self.progress.mu_now), damping,
+                                           self.params.spin_damping(damping))
+        return packing_result(state, self.progress, system.lammps_version(self.lmp), system.input_deck(self.lmp))
 
     def _relax_to_equilibrium(self) -> PackingResult | None:
         p = self.params
