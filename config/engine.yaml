@@ -58,7 +58,8 @@ global_damping: 1.0         # [mass/time] the paper's "added damping": a drag on
                             # target (k_n ~ 3e4, reduced mass 1/2)
 spin_drag: true             # whether the added damping also drags spins (fix viscous/sphere); false: a
                             # drag on velocities alone, as LAMMPS's fix viscous is, the paper's literal
-                            # "added damping".  Spins then lose energy only in contacts.  A protocol test
+                            # "added damping".  Spins then lose energy only in contacts.  A protocol test;
+                            # the final relaxation (final_damping) drags spins either way
 
 # --- protocol (paper Sec. II): compression cycles to the target pressure ---
 # The schedule is physical, rates per unit time and durations in time units; the paper's

@@ -29,14 +29,18 @@ conditions:
   # 1. the paper's schedule read literally: every relaxation the paper's 5e5 MD steps at
   #    dt = 1e-4 (50 time units), the added damping a drag on velocities alone (fix viscous),
   #    no final relaxation: the packing is the first relaxed state in the target window, as it
-  #    is.  The adaptive timestep stays (equivalent to a fixed 1e-4, docs/notes/timestep-control.md;
+  #    is.  A stage whose relaxed state overshoots the window is still undone (the paper does
+  #    not say how it lands in a window).  The adaptive timestep stays (equivalent to a fixed 1e-4, docs/notes/timestep-control.md;
   #    a fixed one costs 4x the MD steps).  Its spectra are of the contact stress as it is
   - {name: test_literal_schedule, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      engine: {relaxation: fixed, spin_drag: false, final_state: as_relaxed}}
   # 2. the size of the added damping: a tenth, on velocities alone; the final relaxation as in
-  #    the reference (balanced packings: only the history differs)
+  #    the reference (damping 10 on velocities and spins: balanced packings, only the history
+  #    differs).  overshoot_time scales with the damping time (10 of them, as at drag 1).  Its
+  #    relaxations before jamming run to the 50-unit cap, the paper's length: free spins do
+  #    not decay without a spin drag, and the rest criterion counts |w| R
   - {name: test_weak_drag, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {global_damping: 0.1, spin_drag: false}}
+     engine: {global_damping: 0.1, spin_drag: false, overshoot_time: 100.0}}
   # 3. a more dilute start (the paper: "a large two-dimensional box")
   - {name: test_dilute_start, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      engine: {initial_packing_fraction: 0.10}}
@@ -48,8 +52,10 @@ conditions:
   # 5. a higher target pressure (the paper gives none): 10x
   - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      engine: {target_pressure: 100.0}}
-  # 6. a slower compression: a third of the reference's rate per unit time, the paper's rate
-  #    per MD step read at dt = 3e-4 instead of 1e-4
+  # 6. a slower compression: a third of the reference's rate per unit time (the paper's rate
+  #    per MD step at a larger timestep; its relaxations stay 50 time units at most).  A stage
+  #    of 5e-3 strain then lasts 30 time units, and the rest criterion of the dilute
+  #    relaxations, tied to the compression's affine speed, is 3x stricter
   - {name: test_slow_compression, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      engine: {strain_rate: 1.6666666666666666e-4}}
 sizes: [1024, 2048, 16000]

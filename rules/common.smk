@@ -274,8 +274,12 @@ check_fit_windows()
 def engine_settings(wildcards):
     """All engine parameters of the packing's condition, as JSON (a params value: a change
     of config/engine.yaml, of the study's engine section or of the condition reruns
-    exactly the packings it affects)."""
-    return json.dumps(ENGINE[wildcards.condition], sort_keys=True)
+    exactly the packings it affects).  A parameter added since the packings were made, at
+    the value that does what the engine did before it, is left out (the engine fills it
+    in): a packing made before it existed keeps its record and stands."""
+    from engine.params import without_neutral_later
+
+    return json.dumps(without_neutral_later(ENGINE[wildcards.condition]), sort_keys=True)
 
 
 def figure_inputs():

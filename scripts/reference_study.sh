@@ -23,9 +23,9 @@ case "${1:-}" in
   -*|"") ;;
   *) echo "reference_study.sh: unknown stage '$1' (all, N16000-1, N16000-2, protocol-tests)" >&2; exit 2 ;;
 esac
-# a session that ended mid-packing leaves Snakemake's lock behind; with no other Snakemake
-# running here, it is stale, and every packing would otherwise fail at once
-if ! pgrep -f "snakemake .*--configfile config/reference.yaml" > /dev/null; then
+# a session that ended mid-packing leaves Snakemake's lock behind; with no Snakemake running
+# on this machine, it is stale, and every packing would otherwise fail at once
+if ! pgrep -f "bin/snakemake|-m snakemake" > /dev/null; then
   ./study.sh --unlock --configfile config/reference.yaml > /dev/null
 fi
 scripts/commit_reference.sh 600 &

@@ -109,6 +109,12 @@ def test_the_checks_report_its_residuals_without_refusing_it(taken):
     assert "max_force_residual = 0.3" in balance_report(unbalanced) and "as_relaxed" in balance_report(unbalanced)
     unbalanced.attrs["engine_final_state"] = "balanced"
     assert any("max_force_residual = 0.3 > final_force_tolerance" in p for p in packing_problems(unbalanced))
+    broken = ds.copy(deep=True)
+    broken.attrs["max_torque_residual"] = float("nan")
+    assert any("max_torque_residual = nan is not finite" in p for p in packing_problems(broken))
+    broken = ds.copy(deep=True)
+    broken.attrs["pressure"] = 1.2 * broken.attrs["engine_target_pressure"]
+    assert any("outside the target window" in p for p in packing_problems(broken))
 
 
 def test_the_coulomb_check_of_a_moving_state_bounds_the_capped_force(taken):
@@ -120,6 +126,31 @@ def test_the_coulomb_check_of_a_moving_state_bounds_the_capped_force(taken):
     n = bad["branch"].values[0] / np.linalg.norm(bad["branch"].values[0])
     bad["force"].values[0] += 3.0 * params.mu * np.linalg.norm(bad["force"].values[0]) * np.array([-n[1], n[0]])
     assert any("beyond the Coulomb bound" in p for p in packing_problems(bad))
+
+
+def test_the_final_relaxation_drags_spins_without_spin_drag(tmp_path):
+    """spin_drag: false acts on the compression and its relaxations only: the final
+    relaxation of a balanced packing drags spins at final_damping as the reference does
+    (the input deck, taken when the packing is measured: no spin drag first, the final
+    relaxation's last)."""
+    params = parameters_from_args(FAST, ["spin_drag=false"])
+    out = tmp_path / "packing.nc"
+    make_packing(params, N, 3, out, verbose=False)
+    ds = read_packing(out)
+    drags = [float(line.split()[-1]) for line in ds.attrs["lammps_input"].splitlines()
+             if line.startswith("fix hm_spin_drag all viscous/sphere")]
+    assert drags[0] == 0.0 and drags[-1] == params.spin_damping(params.final_damping) > 0
+    assert packing_problems(ds) == [] and ds.attrs["max_force_residual"] <= params.final_force_tolerance
+
+
+def test_settings_recorded_before_the_new_options_match_their_neutral_values():
+    """A packing file from before spin_drag and final_state existed (no such attributes)
+    counts as made with spin_drag: true, final_state: balanced, and as nothing else."""
+    from formats.packing import engine_settings_differences
+
+    older = {"engine_mu": 1.0}
+    assert engine_settings_differences(older, {"mu": 1.0, "spin_drag": True, "final_state": "balanced"}) == []
+    assert engine_settings_differences(older, {"mu": 1.0, "spin_drag": False}) == ["spin_drag: absent != 0"]
 
 
 def test_without_spin_drag_a_free_disk_keeps_its_spin():
@@ -134,7 +165,7 @@ def test_without_spin_drag_a_free_disk_keeps_its_spin():
     for spin_drag in (False, True):
         params = engine_parameters({"spin_drag": spin_drag, "global_damping": 10.0})
         lmp = lammps_with(start, law("A"), timestep=1e-4)
-        define_monitors(lmp, params.global_damping, params.spin_damping(params.global_damping))
+        define_monitors(lmp, params.global_damping, params.compression_spin_damping())
         lmp.command("run 2000")  # t = 0.2
         ends[spin_drag] = read_state(lmp)
         lmp.close()
@@ -164,5 +195,7 @@ def test_the_new_options_are_checked():
         engine_parameters({"final_state": "static"})
     with pytest.raises(ConfigError, match="engine.spin_drag = 1: expected true or false"):
         engine_parameters({"spin_drag": 1})
-    assert engine_parameters({"spin_drag": False}).spin_damping(1.0) == 0.0
-    assert engine_parameters({}).spin_damping(1.0) == pytest.approx(0.25 * (0.35**2 + 0.49**2))
+    spins = 0.25 * (0.35**2 + 0.49**2)  # <R^2> / 2, the moment of inertia over the mass
+    assert engine_parameters({"spin_drag": False}).compression_spin_damping() == 0.0
+    assert engine_parameters({"global_damping": 2.0}).compression_spin_damping() == pytest.approx(2.0 * spins)
+    assert engine_parameters({"spin_drag": False}).spin_damping(10.0) == pytest.approx(10.0 * spins)

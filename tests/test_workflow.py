@@ -371,7 +371,8 @@ def test_a_condition_with_engine_values_of_its_own_runs_them_alone(project):
     assert literal["final_state"] == "as_relaxed" and literal["spin_drag"] is False
     assert literal["relaxation"] == "fixed" and literal["global_damping"] == 2.0  # the study's section still applies
     standard = engine_of("results/packings/frictional_A/N64/seed1.nc")
-    assert standard["final_state"] == "balanced" and standard["spin_drag"] is True
+    # at their neutral values the later keys are left out: packings made before them stand
+    assert "final_state" not in standard and "spin_drag" not in standard
     assert standard["relaxation"] == "adaptive" and standard["global_damping"] == 2.0
     claims = out[out.index("rule claims:"):]
     claims = claims[:claims.index("output:")]

@@ -9,15 +9,16 @@ a result must pass (every committed packing does), from the file alone:
 * compression only: along the stages of the protocol trace that were kept (a rollback
   undoes its compression and relaxation), the log strain never decreases, and every
   compression stage strains by > 0;
-* the run ended with its final relaxation (the trace's last row is ``final``).
+* the run ended with its final relaxation (the trace's last row is ``final``);
+* the pressure lies in the target window, target_pressure (1 +- pressure_tolerance).
 
 A packing taken as relaxed (``engine_final_state = "as_relaxed"``: the first relaxed
 state in the target window, moving, with no final relaxation) is held to what such a
-state is: its residuals are reported (:func:`balance_report`), not required; its trace
-ends with that relaxation; its contacts push elastically (Delta > 0: a separating
-contact's damping may outweigh its spring) and obey the Coulomb bound on the force the
-contact law caps, mu times the elastic normal force k_n' sqrt(Delta R_ij) Delta under
-``coulomb_cap: elastic``.
+state is: its residuals are reported (:func:`balance_report`) and must be finite, not
+within the tolerance; its trace ends with that relaxation; its contacts obey the Coulomb
+bound on the force the contact law caps, mu times the elastic normal force
+k_n' sqrt(Delta R_ij) Delta under ``coulomb_cap: elastic`` (a separating contact's damping
+may outweigh its spring, so F_n > 0 is not required of it).
 
 And one check of the engine that wrote the file (``stale_rollback_rows``): each rollback
 row of the trace records the restored state, i.e. the state its undone stage started
@@ -86,20 +87,26 @@ def packing_problems(ds: xr.Dataset) -> list[str]:
     as_relaxed = taken_as_relaxed(ds)
     tolerance = float(ds.attrs["engine_final_force_tolerance"])
     for name in ("max_force_residual", "max_torque_residual"):
-        if not as_relaxed and not float(ds.attrs[name]) <= tolerance:
-            problems.append(f"{name} = {float(ds.attrs[name]):.3g} > final_force_tolerance = {tolerance:.3g}")
+        value = float(ds.attrs[name])
+        if as_relaxed and not np.isfinite(value):
+            problems.append(f"{name} = {value:.3g} is not finite")
+        elif not as_relaxed and not value <= tolerance:
+            problems.append(f"{name} = {value:.3g} > final_force_tolerance = {tolerance:.3g}")
+    target, window = float(ds.attrs["engine_target_pressure"]), float(ds.attrs["engine_pressure_tolerance"])
+    if not abs(float(ds.attrs["pressure"]) / target - 1.0) <= window:
+        problems.append(f"P = {float(ds.attrs['pressure']):.4g} outside the target window {target:g} "
+                        f"+- {100 * window:g} %")
     force = ds["force"].values
     if len(force):
         f_n, f_t = contact_components(ds["branch"].values, force)
         roundoff = ROUNDOFF * np.linalg.norm(force, axis=1)
         if as_relaxed:
-            pushing, what = ds["overlap"].values, "Delta <= 0"
             capped = (elastic_normal_force(ds) if str(ds.attrs.get("engine_coulomb_cap", "elastic")) == "elastic"
                       else f_n)
         else:
-            pushing, what, capped = f_n, "F_n <= 0", f_n
-        if not np.all(pushing > 0):
-            problems.append(f"{int(np.sum(pushing <= 0))} contact(s) with {what}")
+            capped = f_n
+            if not np.all(f_n > 0):
+                problems.append(f"{int(np.sum(f_n <= 0))} contact(s) with F_n <= 0")
         excess = np.abs(f_t) - float(ds.attrs["mu"]) * np.maximum(capped, 0.0) - roundoff
         if np.any(excess > 0):
             problems.append(f"{int(np.sum(excess > 0))} contact(s) beyond the Coulomb bound |F_t| <= mu F_n")

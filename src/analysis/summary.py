@@ -156,12 +156,15 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
 
 
 def low_k_ratio(changed: xr.Dataset, reference: xr.Dataset, shells: int = 2) -> tuple[float, float]:
-    """The mean C_ring_11 over the lowest ``shells`` shells of ``changed`` over the same mean
-    of ``reference`` [1], with its standard error (errors of the two independent ensembles,
-    each from its shells' standard errors)."""
+    """The mean C_ring_11 / <P>^2 over the lowest ``shells`` shells of ``changed`` over the
+    same of ``reference`` [1], with its standard error (errors of the two independent
+    ensembles, each from its shells' standard errors).  Over <P>^2 (the ensemble's
+    pressure_mean), so that a test at another target pressure compares the fluctuations'
+    size relative to the mean stress, not the stress scale."""
     def mean_and_error(ds: xr.Dataset) -> tuple[float, float]:
-        c = ds["C_radial_shell"].values[0, 0, :shells]
-        e = ds["C_radial_shell_error"].values[0, 0, :shells]
+        scale = float(ds.attrs["pressure_mean"]) ** 2
+        c = ds["C_radial_shell"].values[0, 0, :shells] / scale
+        e = ds["C_radial_shell_error"].values[0, 0, :shells] / scale
         return float(np.mean(c)), float(np.sqrt(np.sum(e**2)) / len(c))
 
     (a, ea), (b, eb) = mean_and_error(changed), mean_and_error(reference)
@@ -178,13 +181,17 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     spread of the samples' pressures and the balance of the test ensemble beside it."""
     lines = ["", "## What could make ν ≈ 1: the protocol's unstated choices", "",
              "Each test changes one choice the paper leaves open and is seed-paired with the condition it "
-             "varies (the same start states). A verdict 'supported' says the choice leaves ν as it is (the "
-             "paired interval excludes any change of 0.5, half the paper's ν); 'contradicted' says it moves ν "
-             "by 0.5 or more. The ensembles' own verdicts on ν ≈ 1 are in the measured column; the packing "
-             "statistics and the diagnostics below list the tests too.", "",
+             "varies (the same seeds: the same start states, unless the test changes the start). A verdict "
+             "'supported' says the choice leaves ν as it is (the paired interval excludes any change of 0.5, "
+             "half the paper's ν); 'contradicted' says it moves ν by 0.5 or more. The ensembles' own verdicts "
+             "on ν ≈ 1 are in the measured column; the packing statistics and the diagnostics below list the "
+             "tests too. The spectra of packings taken as relaxed (final_state: as_relaxed) are of the contact "
+             "stress as it is (Eq. hardy, without a kinetic part), their residual forces included; the "
+             "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
-    extra = ["", "| test | choice | N | ν_block | low-k C̊₁₁ / reference (shells 1–2) | P spread | "
-             r"balance: max \|C̊₁₁ − C̊₁₂\| / C̊₁₁ over the ν window |", "|---|---|---|---|---|---|---|"]
+    extra = ["", "| test | choice | N | ν_block | low-k C̊₁₁/⟨P⟩² over the reference's (shells 1–2) | "
+             "residual-force term / C̊₁₁ (shells 1–2) | P spread | "
+             r"balance: max \|C̊₁₁ − C̊₁₂\| / C̊₁₁ over the ν window |", "|---|---|---|---|---|---|---|---|"]
     for condition, (changed, standard, reference, choice) in tests.items():
         n = int(changed.attrs["n_particles"])
         claim = f"{choice} leaves ν as it is: {condition} against {reference}, N = {n}"
@@ -192,9 +199,11 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
                                     resamples))
         a = changed.attrs
         ratio, error = low_k_ratio(changed, standard)
+        residual = float(np.mean(changed["C11_residual_force_shell"].values[:2]
+                                 / changed["C_radial_shell"].values[0, 0, :2]))
         extra.append(f"| {condition} | {choice} | {n} | {a['nu_block']:.2f} [{a['nu_block_low']:.2f}, "
-                     f"{a['nu_block_high']:.2f}] | {ratio:.2f} ± {error:.2f} | {100 * a['pressure_spread']:.2f} % | "
-                     f"{a['balance_max_relative']:.2g} |")
+                     f"{a['nu_block_high']:.2f}] | {ratio:.2f} ± {error:.2f} | {residual:.2g} | "
+                     f"{100 * a['pressure_spread']:.2f} % | {a['balance_max_relative']:.2g} |")
     return lines + extra
 
 

@@ -17,19 +17,16 @@ from pathlib import Path
 import numpy as np
 
 from .lammps_system import write_restart
+from .params import without_neutral_later
 from .state import Snapshot
-
-# engine parameters added after checkpoints existed, with the value that does what the
-# engine did before them: at that value a parameter is left out of the fingerprint, so a
-# checkpoint written before it existed is resumed by the same run
-NEUTRAL_LATER_PARAMETERS = {"spin_drag": True, "final_state": "balanced"}
 
 
 def run_fingerprint(params, n_particles: int, seed: int, start=None) -> str:
     """Hash of everything that determines a packing (engine parameters, N, seed, and the
     start state if one is given): a checkpoint is only resumed by the run it was written for."""
-    values = {key: value for key, value in params.as_dict().items()
-              if key not in NEUTRAL_LATER_PARAMETERS or NEUTRAL_LATER_PARAMETERS[key] != value}
+    # a parameter added since, at the value that does what the engine did before it, is left
+    # out: a checkpoint written before it existed is resumed by the same run
+    values = without_neutral_later(params.as_dict())
     text = json.dumps({"params": values, "n": n_particles, "seed": seed}, sort_keys=True)
     digest = hashlib.sha256(text.encode())
     if start is not None:

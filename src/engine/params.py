@@ -23,6 +23,20 @@ from .state import StabilityChecks
 DEFAULTS_FILE = Path(__file__).with_name("engine.yaml")
 
 
+# engine parameters added after packings and checkpoints existed, with the value that does
+# what the engine did before them: at that value they are left out of a run's fingerprint
+# (engine.checkpoint), of the settings the workflow records for a packing (rules/common.smk)
+# and of the comparison of settings with a packing file's (formats.packing), so that what
+# was made before them stands
+NEUTRAL_LATER_PARAMETERS = {"spin_drag": True, "final_state": "balanced"}
+
+
+def without_neutral_later(values: dict[str, Any]) -> dict[str, Any]:
+    """``values`` without the later parameters that stand at their neutral value."""
+    return {key: value for key, value in values.items()
+            if key not in NEUTRAL_LATER_PARAMETERS or NEUTRAL_LATER_PARAMETERS[key] != value}
+
+
 class ConfigError(ValueError):
     """An engine parameter is missing, of the wrong type or out of range."""
 
@@ -98,11 +112,14 @@ class EngineParameters:
     def spin_damping(self, damping: float) -> float:
         """Drag coefficient on spins [mass length^2/time] that goes with the drag ``damping``
         [mass/time] on velocities: gamma <R^2>/2 (moment of inertia over mass, the two
-        radii weighted alike), so that velocities and spins decay alike; 0 without
-        ``spin_drag`` (a drag on velocities alone)."""
-        if not self.spin_drag:
-            return 0.0
+        radii weighted alike), so that velocities and spins decay alike."""
         return damping * 0.25 * (self.radius_small**2 + self.radius_large**2)
+
+    def compression_spin_damping(self) -> float:
+        """The drag on spins [mass length^2/time] during the compression and its relaxations:
+        the one that goes with ``global_damping``, or 0 without ``spin_drag`` (a drag on
+        velocities alone).  The final relaxation drags spins regardless."""
+        return self.spin_damping(self.global_damping) if self.spin_drag else 0.0
 
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

@@ -162,9 +162,10 @@ class JammingProtocol:
         self._code_digest = engine_code_digest()  # the code this process runs, read at its start
 
     # ----- set-up -------------------------------------------------------------------
-    def _set_damping(self, damping: float) -> None:
-        """The added damping [mass/time] from now on (velocities and spins)."""
-        system.set_damping(self.lmp, damping, self.params.spin_damping(damping))
+    def _set_damping(self, damping: float, spin_damping: float) -> None:
+        """The added damping from now on: ``damping`` [mass/time] on velocities,
+        ``spin_damping`` [mass length^2/time] on spins."""
+        system.set_damping(self.lmp, damping, spin_damping)
 
     def _build(self) -> None:
         p = self.params
@@ -176,7 +177,7 @@ class JammingProtocol:
         self.progress.code_digests = [self._code_digest]
         system.start_input_deck(self.lmp)
         system.create_system(self.lmp, state, p.law(self.progress.mu_now), p.checks(), p.timestep)
-        system.define_monitors(self.lmp, p.global_damping, p.spin_damping(p.global_damping))
+        system.define_monitors(self.lmp, p.global_damping, p.compression_spin_damping())
         self._remember_radii(state.radii)
 
     def _remember_radii(self, radii: np.ndarray) -> None:
@@ -194,7 +195,7 @@ class JammingProtocol:
         system.start_input_deck(self.lmp)
         system.restore_system(self.lmp, self.checkpoint.restart_file, p.law(self.progress.mu_now), p.checks(),
                               self.progress.timestep)
-        system.define_monitors(self.lmp, p.global_damping, p.spin_damping(p.global_damping))
+        system.define_monitors(self.lmp, p.global_damping, p.compression_spin_damping())
         self._remember_radii(system.read_state(self.lmp).radii)
         if self.verbose:
             log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})",
@@ -507,7 +508,7 @@ class JammingProtocol:
         # the final relaxation only seeks the equilibrium next to this state: stronger
         # damping there ends the self-sustained oscillations that global_damping leaves
         # in some frictional states (config/engine.yaml, final_damping)
-        self._set_damping(p.final_damping)
+        self._set_damping(p.final_damping, p.spin_damping(p.final_damping))
         self._static_residual = True
         try:
             result = self._relax_to_equilibrium()
@@ -515,16 +516,16 @@ class JammingProtocol:
             self._static_residual = False
         # back to the compression's damping (not on an error: LAMMPS commands after a
         # failed run could mask the error that explains it)
-        self._set_damping(p.global_damping)
+        self._set_damping(p.global_damping, p.compression_spin_damping())
         return result
 
     def _take_as_relaxed(self) -> PackingResult:
         """The first relaxed state in the target window, taken as it is (the paper's
         schedule read literally: no final relaxation); the trace ends with its relaxation."""
         self._count_wall_time()
-        damping = self.params.global_damping
-        state = measure_packing_as_relaxed(self.lmp, self.params.law(self.progress.mu_now), damping,
-                                           self.params.spin_damping(damping))
+        p = self.params
+        state = measure_packing_as_relaxed(self.lmp, p.law(self.progress.mu_now), p.global_damping,
+                                           p.compression_spin_damping())
         return packing_result(state, self.progress, system.lammps_version(self.lmp), system.input_deck(self.lmp))
 
     def _relax_to_equilibrium(self) -> PackingResult | None:

@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from engine import __version__
-from engine.params import EngineParameters
+from engine.params import EngineParameters, without_neutral_later
 from engine.state import UNRECORDED, PackingResult, StageRecord, StructureSnapshot
 
 from .layout import check_layout
@@ -107,6 +107,8 @@ def engine_settings_differences(attrs: dict, settings: dict) -> list[str]:
     differences = []
     for key, value in sorted(settings.items()):
         stored, wanted = attrs.get(f"engine_{key}"), _attribute(value)
+        if stored is None and key not in without_neutral_later({key: value}):
+            continue  # a file from before the parameter existed did what its neutral value does
         if stored is None or not np.array_equal(np.asarray(stored), np.asarray(wanted)):
             differences.append(f"{key}: {'absent' if stored is None else plain(stored)} != {plain(wanted)}")
     return differences
