@@ -115,7 +115,7 @@ REUSABLE = reusable_packings()
 
 
 def sweep_engine(sweep, point):
-    return json.dumps(BENCH_BASE_ENGINE | SWEEPS[sweep][point][0], sort_keys=True)
+    return engine_json(BENCH_BASE_ENGINE | SWEEPS[sweep][point][0])
 
 
 def point_engine(wildcards):

@@ -120,7 +120,7 @@ rule bench_paper_scale_packing:
     output:
         f"{BENCH_DIR}/paper_scale/N{BENCH['paper_scale']['n']}_seed{BENCH['paper_scale']['seed']}.nc",
     params:
-        engine=json.dumps(paper_engine(BENCH["paper_scale"]["engine"]), sort_keys=True),
+        engine=engine_json(paper_engine(BENCH["paper_scale"]["engine"])),
         plugin=PLUGIN_DIGEST,
         n=BENCH["paper_scale"]["n"],
         seed=BENCH["paper_scale"]["seed"],

@@ -271,15 +271,20 @@ PLUGIN_DIGEST = plugin_digest()
 check_fit_windows()
 
 
-def engine_settings(wildcards):
-    """All engine parameters of the packing's condition, as JSON (a params value: a change
-    of config/engine.yaml, of the study's engine section or of the condition reruns
-    exactly the packings it affects).  A parameter added since the packings were made, at
-    the value that does what the engine did before it, is left out (the engine fills it
-    in): a packing made before it existed keeps its record and stands."""
+def engine_json(settings):
+    """Engine parameters as the JSON a packing job gets (a params value: a change of
+    config/engine.yaml, of a study's engine section or of a condition reruns exactly the
+    packings it affects).  A parameter added since packings were made, at the value that
+    does what the engine did before it, is left out (the engine fills it in): a packing or
+    benchmark record made before it existed keeps its record and stands."""
     from engine.params import without_neutral_later
 
-    return json.dumps(without_neutral_later(ENGINE[wildcards.condition]), sort_keys=True)
+    return json.dumps(without_neutral_later(settings), sort_keys=True)
+
+
+def engine_settings(wildcards):
+    """All engine parameters of the packing's condition, as JSON (engine_json)."""
+    return engine_json(ENGINE[wildcards.condition])
 
 
 def figure_inputs():
