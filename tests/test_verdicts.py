@@ -196,8 +196,10 @@ def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
 def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     """The claims' "What could make ν ≈ 1" section on synthetic ensembles of known answer:
     the same packings (a choice that changes nothing: Δν = 0, supported, low-k ratio 1);
-    every stress component doubled (C ×4 at every k: ν unchanged, supported, ratio 4);
-    C_11 steepened by k^-1 (ν larger by 1 in every pair: the choice moves ν, contradicted)."""
+    every stress component doubled, k = 0 too (C and <P>^2 ×4: ν unchanged, supported,
+    ratio over <P>^2 exactly 1); the fluctuations alone ×√2 (C ×2 at k ≠ 0, the mean
+    pressure as it was: ratio 2); C_11 steepened by k^-1 (ν larger by 1 in every pair: the
+    choice moves ν, contradicted)."""
     from analysis.ensemble import ensemble_dataset
     from analysis.summary import low_k_ratio, protocol_test_lines
     from formats.ensemble import read_ensemble
@@ -224,9 +226,11 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
 
     reference = ensemble("reference")
     same, doubled = ensemble("same"), ensemble("doubled", lambda k: np.full_like(k, 2.0))
+    louder = ensemble("louder", lambda k: np.where(k > 0, np.sqrt(2.0), 1.0))
     steep = ensemble("steep", lambda k: np.where(k > 0, 1.0 / np.where(k > 0, k, 1.0), 1.0) ** 0.5)
     assert low_k_ratio(same, reference)[0] == pytest.approx(1.0, abs=1e-12)
-    assert low_k_ratio(doubled, reference)[0] == pytest.approx(4.0, rel=1e-9)
+    assert low_k_ratio(doubled, reference)[0] == pytest.approx(1.0, rel=1e-9)
+    assert low_k_ratio(louder, reference)[0] == pytest.approx(2.0, rel=1e-9)
     lines = protocol_test_lines({"t_same": (same, reference, "frictional_A", "spin_drag: False"),
                                  "t_doubled": (doubled, reference, "frictional_A", "target_pressure: 100"),
                                  "t_steep": (steep, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
@@ -237,4 +241,4 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     assert "**supported**" in claims["target_pressure: 100"]
     assert "**contradicted**" in claims["relaxation: fixed"] and "the choice changes ν" in claims["relaxation: fixed"]
     ratios = {line.split("|")[1].strip(): line.split("|")[5] for line in lines if line.startswith("| t_")}
-    assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("4.00 ±")
+    assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("1.00 ±")
