@@ -47,7 +47,7 @@ def packing_state(ds) -> DiskState:
 
 def packing_parameters(ds):
     """The engine parameters the packing file records (attributes engine_*; one that an
-    older file lacks, e.g. final_damping, takes today's default: it does not enter here)."""
+    older file lacks, e.g. final_damping, takes the current default: it does not enter here)."""
     defaults = engine_parameters()
     values = {}
     for name, default in defaults.as_dict().items():

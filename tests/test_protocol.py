@@ -197,7 +197,7 @@ def test_the_packing_checks_find_each_violation(made):
 
 def test_stale_rollback_rows_finds_a_row_that_repeats_the_overshoot(made):
     """The engine's own check (analysis.packing_checks.stale_rollback_rows): none in a packing
-    of today's engine; a rollback row holding the undone stage's relaxed state (what the
+    of the current engine; a rollback row holding the undone stage's relaxed state (what the
     engine wrote before the monitor fix) is found."""
     _, ds = made
     assert stale_rollback_rows(ds) == []

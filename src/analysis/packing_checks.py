@@ -127,7 +127,8 @@ def stale_rollback_rows(ds: xr.Dataset) -> list[int]:
     """Trace rows (indices) of kind ``rollback`` whose packing fraction and contacts are not
     those of the state their undone stage started from (the row before that stage's
     compression): the signature of an engine that read its monitors stale after the
-    rollback (``engine.lammps_system.read_monitor`` before the fix); [] for a current one."""
+    rollback (an engine whose ``read_monitor`` read a stale thermo output); [] for the
+    current one."""
     rows = read_trace(ds)
     stale = []
     for i, row in enumerate(rows):
