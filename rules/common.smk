@@ -382,3 +382,27 @@ def asks_for_a_benchmark(arguments):
                 or (f"{path}/".startswith(folder) and not f"{path}/".startswith(own))):
             return True
     return False
+
+
+def complete_roles(n):
+    """The roles whose condition has every packing at N on disk, for the claims of a study
+    in progress at one N (the reference's N = 16000, made condition by condition); the
+    frictional role must be among them."""
+    n = int(n)
+    complete = {name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")
+                if n in condition_sizes(role(name))
+                and all(os.path.exists(path) for path in condition_packings(role(name), n))}
+    if "frictional" not in complete:
+        raise ValueError(f"claims_N{n}.md: the frictional role ({role('frictional')}) has not every packing "
+                         f"at N = {n} yet")
+    return complete
+
+
+def claims_inputs_at(n):
+    """The inputs of claims_N{n}.md: the complete roles' ensembles and structure at N, and
+    their packings table."""
+    roles = complete_roles(n)
+    return {**{name: ensemble_path(c, n) for name, c in roles.items()},
+            **{f"structure_{name}": structure_path(roles[name], n)
+               for name in ("frictional", "frictionless") if name in roles},
+            "packings": summary_path(f"packings_N{n}.csv"), "code": table_code("claims")}

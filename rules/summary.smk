@@ -81,6 +81,48 @@ else:
         script:
             "../scripts/claims.py"
 
+    rule packings_table_at_size:
+        """packings.csv of the roles complete at one N (for claims_N{n}.md)."""
+        input:
+            packings=lambda w: [p for c in complete_roles(w.n).values() for p in condition_packings(c, int(w.n))],
+            code=table_code("packings_table"),
+        output:
+            summary_path("packings_N{n}.csv"),
+        wildcard_constraints:
+            n=r"\d+",
+        params:
+            spectra=lambda w: [p for c in complete_roles(w.n).values() for p in condition_spectra(c, int(w.n))],
+        log:
+            f"{RESULTS}/logs/tables/packings_table_N{{n}}.log",
+        conda:
+            STUDY_ENV
+        script:
+            "../scripts/packings_table.py"
+
+    rule claims_at_size:
+        """The paper's claims at one N of a study in progress, from the roles whose packings
+        there are all made; the claims of the others are "not yet run"
+        (./study.sh results/reference/summary/claims_N16000.md --configfile config/reference.yaml)."""
+        input:
+            unpack(lambda w: claims_inputs_at(w.n)),
+        output:
+            summary_path("claims_N{n}.md"),
+        wildcard_constraints:
+            n=r"\d+",
+        params:
+            confidence=ANALYSIS["confidence"],
+            resamples=ANALYSIS["resamples"],
+            low_shells=lambda w: nu_shells(int(w.n)),
+            roles=lambda w: complete_roles(w.n),
+            rolling_sensitivity={},
+            protocol_tests={},
+        log:
+            f"{RESULTS}/logs/tables/claims_N{{n}}.log",
+        conda:
+            STUDY_ENV
+        script:
+            "../scripts/claims.py"
+
 
 rule provenance:
     """Software versions, workflow commit and the configuration of this run."""

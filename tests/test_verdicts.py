@@ -242,3 +242,36 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     assert "**contradicted**" in claims["relaxation: fixed"] and "the choice changes ν" in claims["relaxation: fixed"]
     ratios = {line.split("|")[1].strip(): line.split("|")[5] for line in lines if line.startswith("| t_")}
     assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("1.00 ±")
+
+
+def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
+    """claims_markdown with the frictional and frictionless roles alone (the reference's
+    N = 16000 after its first step): the rows of model B and of the friction switch are
+    "not yet run", naming the missing ensemble, the others have verdicts, and the header
+    counts them; paper_verdicts gives the same rows for the roles present as with all."""
+    from analysis.ensemble import ensemble_dataset
+    from analysis.summary import claims_markdown
+    from analysis.verdicts import NOT_YET, paper_verdicts
+    from formats.ensemble import read_ensemble
+    from test_ensemble import RADII, spectra
+
+    path = tmp_path / "frictional.nc"
+    ensemble_dataset(spectra(8, seed=6), nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+                     resamples=100).to_netcdf(path)
+    out = tmp_path / "claims.md"
+    claims_markdown({"fA": path, "fl": path}, {"frictional": "fA", "frictionless": "fl"}, out, 0.95, None, (1, 4), 100)
+    text = out.read_text()
+    rows = [line for line in text.splitlines() if line.startswith("| ") and "**" in line]
+    missing = [line for line in rows if f"**{NOT_YET}**" in line]
+    assert len(missing) == 4  # model B's two rows, the switch's two
+    assert sum("no model B ensemble at this N yet" in line for line in missing) == 2
+    assert sum("no friction-switch ensemble at this N yet" in line for line in missing) == 2
+    assert "4 not yet run" in text and f"**{NOT_YET}** for model B" in text
+    attrs = dict(read_ensemble(path).attrs)
+    ds = read_ensemble(path)
+    shells = (ds["C_radial_shell"].values, ds["C_radial_shell_error"].values)
+    partial = paper_verdicts(attrs, None, attrs, None, shells, 0.95)
+    full = paper_verdicts(attrs, attrs, attrs, attrs, shells, 0.95)
+    assert [v.claim for v in partial] == [v.claim for v in full]
+    for p, f in zip(partial, full, strict=True):
+        assert p.verdict == NOT_YET or p == f

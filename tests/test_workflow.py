@@ -395,6 +395,41 @@ def test_a_bad_engine_value_of_a_condition_is_refused_before_any_job(project, en
     assert not (project / "results").exists()
 
 
+def test_claims_at_one_size_of_a_study_in_progress_take_the_complete_roles(project):
+    """claims_N64.md with only frictional_A's and frictionless's packings there (files
+    standing for them): its claims read those two ensembles and their structure, its
+    packings table their packings alone; without frictional_A's it is refused, naming why."""
+    made = [project / "results" / "packings" / c / "N64" / f"seed{s}.nc"
+            for c in ("frictional_A", "frictionless") for s in (1, 2, 3)]
+    try:
+        for path in made[3:]:  # frictionless's packings, not frictional_A's
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(b"stands for a packing")
+        refused = snakemake(project, "-n", "results/summary/claims_N64.md", "--configfile", "config/ci.yaml",
+                            check=False)
+        assert refused.returncode != 0
+        assert "the frictional role (frictional_A) has not every packing at N = 64" in refused.stdout + refused.stderr
+        for path in made[:3]:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(b"stands for a packing")
+        out = snakemake(project, "-n", "results/summary/claims_N64.md", "--configfile", "config/ci.yaml").stdout
+        claims = out[out.index("rule claims_at_size:"):]
+        claims = claims[:claims.index("output:")]
+        assert "results/ensembles/frictional_A/N64.nc" in claims and "results/ensembles/frictionless/N64.nc" in claims
+        assert "frictional_B" not in claims and "switch" not in claims and "results/summary/packings_N64.csv" in claims
+        assert "results/structure/frictionless/N64.nc" in claims
+        assert not re.search(r"^packing +\d+$", out, re.MULTILINE)  # nothing is simulated for it
+    finally:  # only what this test made: later tests check that a refused run leaves no results/
+        for path in made:
+            path.unlink(missing_ok=True)
+        for folder in sorted({p.parent for p in made} | {p.parent.parent for p in made}, reverse=True):
+            if folder.exists() and not any(folder.iterdir()):
+                folder.rmdir()
+        for folder in (project / "results" / "packings", project / "results"):
+            if folder.exists() and not any(folder.iterdir()):
+                folder.rmdir()
+
+
 @pytest.mark.parametrize("condition,message", [
     ({"name": "x", "mu": 1.0, "model": "A", "protocol": "standard", "sizes": [128]},
      "config conditions: x.sizes holds N = 128, not one of the study's sizes [32, 64]"),

@@ -22,6 +22,7 @@ from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (
     CONTRADICTED,
+    NOT_YET,
     SUPPORTED,
     UNDECIDED,
     Verdict,
@@ -338,7 +339,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
     ``ensembles``: condition name -> ensemble file; ``roles``: frictional, frictional_B,
-    frictionless, switch -> condition name; ``sensitivity``: the conditions that differ
+    frictionless, switch -> condition name (the frictional role at least: the claims of a
+    role left out, one a study in progress has not finished, are "not yet run"); ``sensitivity``: the conditions that differ
     from a role's condition only in the rolling convention -> (their ensemble at their
     largest N, that condition's at that N, its name); ``tests``: the tests of a protocol
     choice -> (their ensemble, the role condition's at that N, its name, the choice)."""
@@ -357,10 +359,11 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     by_role = {role: data[condition] for role, condition in roles.items()}
     frictional = by_role["frictional"]
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
-    verdicts = paper_verdicts(*(dict(by_role[r].attrs) for r in ("frictional", "frictional_B", "frictionless",
-                                                                   "switch")), shells, confidence,
-                              paired_nu_block_difference(by_role["switch"], frictional, confidence, resamples))
-    counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED)}
+    verdicts = paper_verdicts(*(dict(by_role[r].attrs) if r in by_role else None
+                                for r in ("frictional", "frictional_B", "frictionless", "switch")), shells, confidence,
+                              paired_nu_block_difference(by_role["switch"], frictional, confidence, resamples)
+                              if "switch" in by_role else None)
+    counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED, NOT_YET)}
     excess, size_a, size_b = verdicts[0].verdict, verdicts[2].verdict, verdicts[3].verdict  # paper_verdicts' order
     sizes = sorted({int(ds.attrs["n_particles"]) for ds in by_role.values()})
     samples = sorted({int(ds.attrs["n_samples"]) for ds in by_role.values()})
@@ -369,7 +372,9 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         "# The paper's claims, with verdicts",
         "",
         f"At N = {', '.join(map(str, sizes))} with {', '.join(map(str, samples))} samples per condition: "
-        f"{counts[SUPPORTED]} supported, {counts[CONTRADICTED]} contradicted, {counts[UNDECIDED]} undecided. "
+        f"{counts[SUPPORTED]} supported, {counts[CONTRADICTED]} contradicted, {counts[UNDECIDED]} undecided"
+        + (f", {counts[NOT_YET]} not yet run (their ensembles at this N are not finished)" if counts[NOT_YET] else "")
+        + ". "
         f"The paper's anomaly, C̊₁₁ ~ k^-ν with ν ≈ 1 for μ = 1, is **{size_a}** for model A and "
         f"**{size_b}** for model B here; a long-wavelength excess of any size (ν > 0, model A) is "
         f"**{excess}**.",
@@ -389,8 +394,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         "|---|---|---|---|---|",
     ]
     lines += [f"| {v.claim} | {v.statistic} | {v.test} | **{v.verdict}** | {v.reason} |" for v in verdicts]
-    beyond = structure_verdict(structures["frictional"], structures["frictionless"], low_shells, confidence,
-                               resamples) if structures else None
+    beyond = (structure_verdict(structures["frictional"], structures["frictionless"], low_shells, confidence,
+                                resamples) if structures and "frictionless" in structures else None)
     if beyond is not None:
         lines += ["", "## Beyond the paper: where do the correlations form? (analysis.structure)", "",
                   "A hypothesis, not a claim of the paper: its Sec. IV.D says the anomalous stress correlations "

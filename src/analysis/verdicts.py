@@ -16,6 +16,7 @@ import numpy as np
 from scipy.stats import t as student_t
 
 SUPPORTED, CONTRADICTED, UNDECIDED = "supported", "contradicted", "undecided"
+NOT_YET = "not yet run"  # a claim whose ensembles a study in progress does not have yet
 # the smallest anomaly worth the name: half the paper's nu = 1 (and eta = 2 - nu)
 SMALLEST_ANOMALY = 0.5
 FEW_PAIRS = 5  # fewer seed pairs leave a percentile bootstrap unreliable (as analysis.ensemble warns)
@@ -260,28 +261,46 @@ def identity_violations(c: np.ndarray) -> dict[str, float]:
             "C13 vs C23": float(np.max(np.abs(c[0, 2] - c[1, 2]) / scale_x))}
 
 
-def paper_verdicts(frictional: dict, model_b: dict, frictionless: dict, switch: dict,
+def not_yet(claim: str, missing: list[str]) -> Verdict:
+    """The row of a claim whose ensembles are not all there yet (a study in progress)."""
+    return Verdict(claim, "—", "—", NOT_YET, f"no {', '.join(missing)} ensemble at this N yet")
+
+
+def paper_verdicts(frictional: dict, model_b: dict | None, frictionless: dict | None, switch: dict | None,
                    shells: tuple[np.ndarray, np.ndarray], confidence: float,
                    switch_contrast: tuple[float, float, float, int] | None = None) -> list[Verdict]:
     """Every claim of the paper the study tests, in the paper's order; the dicts are the
-    ensembles' attributes, ``shells`` the frictional ensemble's C_radial_shell and error,
+    ensembles' attributes (None for a role whose ensemble is not there yet: its claims get
+    a "not yet" row), ``shells`` the frictional ensemble's C_radial_shell and error,
     ``switch_contrast`` the seed-paired nu_block(switch) - nu_block(standard) with its
     interval and number of pairs (independent ensembles where None)."""
+    roles = {"model B": model_b, "frictionless": frictionless, "friction-switch": switch}
     switch_claim = "the friction switch removes the anomaly: ν(switch) < ν(standard) (Sec. IV.D, Fig. 9)"
-    return [
-        anomalous_pressure(frictional, "μ = 1, model A"),
-        anomalous_pressure(model_b, "μ = 1, model B"),
-        exponent_near(frictional, "nu_block", "ν_block", 1.0, "ν ≈ 1 for μ = 1, model A (Sec. IV.B)"),
-        exponent_near(model_b, "nu_block", "ν_block", 1.0, "ν ≈ 1 for μ = 1, model B (Fig. 5a)"),
-        exponent_near(frictionless, "nu", "ν", 0.0, "C̊₁₁ finite as k → 0 for μ = 0 (ν = 0 at the lowest shells)"),
-        exponent_near(frictional, "eta_grid", "η_grid", 1.0, "η ≈ 1 with friction (Fig. 6)"),
-        exponent_near(frictionless, "eta_grid", "η_grid", 2.0, "η ≈ 2 without friction (Fig. 7)"),
-        difference(frictional, frictionless, "eta_grid", "η_grid", "η lower with friction than without (Figs. 6, 7)",
-                   -1.0),
-        exponent_near(frictional, "nu_plus_eta_grid", "ν + η_grid", 2.0, "ν = 2 − η, μ = 1 (Sec. IV.C)"),
-        positive_exponent(frictional, "torque_alpha", "α", "torque hyperuniform: C̊₄₄ ~ k^α, α > 0 (Fig. 5b)"),
-        (paired_difference(switch_contrast, "ν_block", switch_claim, -1.0) if switch_contrast is not None
-         else difference(switch, frictional, "nu_block", "ν_block", switch_claim, -1.0)),
-        exponent_near(switch, "nu_block", "ν_block", 0.0, "friction switch: normal pressure fluctuations (Fig. 9)"),
-        off_diagonal_blocks_vanish(shells[0], shells[1], confidence, int(frictional["n_samples"])),
+    rows = [  # (claim, the roles it needs besides the frictional one, its verdict for that claim)
+        ("C̊₁₁ diverges as k → 0 (ν > 0), μ = 1, model A", [], lambda c: anomalous_pressure(frictional, "μ = 1, model A")),
+        ("C̊₁₁ diverges as k → 0 (ν > 0), μ = 1, model B", ["model B"],
+         lambda c: anomalous_pressure(model_b, "μ = 1, model B")),
+        ("ν ≈ 1 for μ = 1, model A (Sec. IV.B)", [], lambda c: exponent_near(frictional, "nu_block", "ν_block", 1.0, c)),
+        ("ν ≈ 1 for μ = 1, model B (Fig. 5a)", ["model B"], lambda c: exponent_near(model_b, "nu_block", "ν_block", 1.0, c)),
+        ("C̊₁₁ finite as k → 0 for μ = 0 (ν = 0 at the lowest shells)", ["frictionless"],
+         lambda c: exponent_near(frictionless, "nu", "ν", 0.0, c)),
+        ("η ≈ 1 with friction (Fig. 6)", [], lambda c: exponent_near(frictional, "eta_grid", "η_grid", 1.0, c)),
+        ("η ≈ 2 without friction (Fig. 7)", ["frictionless"],
+         lambda c: exponent_near(frictionless, "eta_grid", "η_grid", 2.0, c)),
+        ("η lower with friction than without (Figs. 6, 7)", ["frictionless"],
+         lambda c: difference(frictional, frictionless, "eta_grid", "η_grid", c, -1.0)),
+        ("ν = 2 − η, μ = 1 (Sec. IV.C)", [], lambda c: exponent_near(frictional, "nu_plus_eta_grid", "ν + η_grid", 2.0, c)),
+        ("torque hyperuniform: C̊₄₄ ~ k^α, α > 0 (Fig. 5b)", [],
+         lambda c: positive_exponent(frictional, "torque_alpha", "α", c)),
+        (switch_claim, ["friction-switch"],
+         lambda c: (paired_difference(switch_contrast, "ν_block", c, -1.0) if switch_contrast is not None
+                    else difference(switch, frictional, "nu_block", "ν_block", c, -1.0))),
+        ("friction switch: normal pressure fluctuations (Fig. 9)", ["friction-switch"],
+         lambda c: exponent_near(switch, "nu_block", "ν_block", 0.0, c)),
+        ("", [], lambda c: off_diagonal_blocks_vanish(shells[0], shells[1], confidence, int(frictional["n_samples"]))),
     ]
+    verdicts = []
+    for claim, needs, verdict in rows:
+        missing = [name for name in needs if roles[name] is None]
+        verdicts.append(not_yet(claim, missing) if missing else verdict(claim))
+    return verdicts
