@@ -15,6 +15,7 @@ from engine.contact_law import evaluate_contacts
 from engine.params import ConfigError, engine_parameters
 from engine.simulate import make_packing, parameters_from_args
 from engine.state import DiskState
+from engine_helpers import contact_force_components
 from formats.packing import read_packing, read_trace
 
 FAST = Path(__file__).with_name("fast_engine.yaml")
@@ -38,10 +39,8 @@ def stored_contacts(ds) -> tuple[np.ndarray, np.ndarray]:
     """The file's contacts summed per grain, Eq. (total): (N, 2) forces and (N,) torques
     (the paper's rolling law: the lever |r_ij|/2 on both grains)."""
     i, j, force = ds["contact_i"].values, ds["contact_j"].values, ds["force"].values
-    branch = ds["branch"].values
-    f_t = force[:, 1] * branch[:, 0] / np.linalg.norm(branch, axis=1) - force[:, 0] * branch[:, 1] / np.linalg.norm(
-        branch, axis=1)
-    torque = -0.5 * np.linalg.norm(branch, axis=1) * f_t
+    _, f_t = contact_force_components(ds)
+    torque = -0.5 * np.linalg.norm(ds["branch"].values, axis=1) * f_t
     net, tau = np.zeros((N, 2)), np.zeros(N)
     np.add.at(net, i, force)
     np.add.at(net, j, -force)

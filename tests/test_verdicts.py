@@ -146,35 +146,50 @@ def test_leaves_nu_unchanged(contrast, verdict):
         assert "the damping changes ν" in v.reason
 
 
+def synthetic_ensemble(path, samples: list, order: list[int], factor_of_k=None, seed_offset: int = 0,
+                       resamples: int = 200) -> xr.Dataset:
+    """The ensemble of the synthetic spectra ``samples`` taken in ``order`` (1-based), the
+    spectrum at index i given the seed i + ``seed_offset``, every stress component times
+    ``factor_of_k``(|k|) where given, written to ``path`` and read back as claims_markdown
+    reads it."""
+    from analysis.ensemble import ensemble_dataset
+    from formats.ensemble import read_ensemble
+    from test_ensemble import RADII
+
+    chosen = []
+    for index in order:
+        ds = samples[index - 1].copy(deep=True)
+        ds.attrs["seed"] = index + seed_offset
+        if factor_of_k is not None:
+            k = np.hypot(*np.meshgrid(ds["kx"].values, ds["ky"].values, indexing="ij"))
+            factor = factor_of_k(k)
+            for var in ds.data_vars:
+                if {"kx", "ky"} <= set(ds[var].dims):
+                    ds[var] = ds[var] * xr.DataArray(factor, dims=("kx", "ky"))
+        chosen.append(ds)
+    ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+                     resamples=resamples).to_netcdf(path)
+    return read_ensemble(path)
+
+
+def steeper_by_k(k: np.ndarray) -> np.ndarray:
+    """Every stress component times |k|^(-1/2): C_ab ~ k^-1 more (k = 0 left out)."""
+    return np.where(k > 0, 1.0 / np.where(k > 0, k, 1.0), 1.0) ** 0.5
+
+
 def test_rolling_sensitivity_rows_pair_the_seeds(tmp_path):
     """The claims' sensitivity section on synthetic ensembles of known answer: the same
     packings stored in another seed order (paired by seed, not by position: a difference
     of exactly 0, supported); the same packings with C_11 steepened by k^-1 (nu_block
     larger by 1 in every pair: contradicted); one sharing 3 seeds (undecided: too few
     pairs), one sharing none."""
-    from analysis.ensemble import ensemble_dataset
     from analysis.summary import rolling_sensitivity_lines
-    from formats.ensemble import read_ensemble
-    from test_ensemble import RADII, spectra
+    from test_ensemble import spectra
 
     samples = spectra(8, seed=4)
 
     def ensemble(order: list[int], name: str, steepen: bool = False, offset: int = 0) -> xr.Dataset:
-        chosen = []
-        for index in order:
-            ds = samples[index - 1].copy(deep=True)
-            ds.attrs["seed"] = index + offset
-            if steepen:  # every stress component times 1/|k|: C_ab ~ k^-1 more (k = 0 left out)
-                k = np.hypot(*np.meshgrid(ds["kx"].values, ds["ky"].values, indexing="ij"))
-                factor = np.where(k > 0, 1.0 / np.where(k > 0, k, 1.0), 1.0) ** 0.5
-                for var in ds.data_vars:
-                    if {"kx", "ky"} <= set(ds[var].dims):
-                        ds[var] = ds[var] * xr.DataArray(factor, dims=("kx", "ky"))
-            chosen.append(ds)
-        path = tmp_path / f"{name}.nc"
-        ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
-                         resamples=200).to_netcdf(path)
-        return read_ensemble(path)  # as claims_markdown reads it
+        return synthetic_ensemble(tmp_path / f"{name}.nc", samples, order, steeper_by_k if steepen else None, offset)
 
     reference = ensemble(list(range(1, 9)), "reference")
     lines = rolling_sensitivity_lines({"same": (ensemble(list(range(8, 0, -1)), "same"), reference, "frictional_A"),
@@ -200,34 +215,18 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     ratio over <P>^2 exactly 1); the fluctuations alone ×√2 (C ×2 at k ≠ 0, the mean
     pressure as it was: ratio 2); C_11 steepened by k^-1 (ν larger by 1 in every pair: the
     choice moves ν, contradicted)."""
-    from analysis.ensemble import ensemble_dataset
     from analysis.summary import low_k_ratio, protocol_test_lines
-    from formats.ensemble import read_ensemble
-    from test_ensemble import RADII, spectra
+    from test_ensemble import spectra
 
     samples = spectra(8, seed=5)
 
     def ensemble(name: str, factor_of_k=None) -> xr.Dataset:
-        chosen = []
-        for seed, ds in enumerate(samples, start=1):
-            ds = ds.copy(deep=True)
-            ds.attrs["seed"] = seed
-            if factor_of_k is not None:
-                k = np.hypot(*np.meshgrid(ds["kx"].values, ds["ky"].values, indexing="ij"))
-                factor = factor_of_k(k)
-                for var in ds.data_vars:
-                    if {"kx", "ky"} <= set(ds[var].dims):
-                        ds[var] = ds[var] * xr.DataArray(factor, dims=("kx", "ky"))
-            chosen.append(ds)
-        path = tmp_path / f"{name}.nc"
-        ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
-                         resamples=200).to_netcdf(path)
-        return read_ensemble(path)
+        return synthetic_ensemble(tmp_path / f"{name}.nc", samples, list(range(1, 9)), factor_of_k)
 
     reference = ensemble("reference")
     same, doubled = ensemble("same"), ensemble("doubled", lambda k: np.full_like(k, 2.0))
     louder = ensemble("louder", lambda k: np.where(k > 0, np.sqrt(2.0), 1.0))
-    steep = ensemble("steep", lambda k: np.where(k > 0, 1.0 / np.where(k > 0, k, 1.0), 1.0) ** 0.5)
+    steep = ensemble("steep", steeper_by_k)
     assert low_k_ratio(same, reference)[0] == pytest.approx(1.0, abs=1e-12)
     assert low_k_ratio(doubled, reference)[0] == pytest.approx(1.0, rel=1e-9)
     assert low_k_ratio(louder, reference)[0] == pytest.approx(2.0, rel=1e-9)
@@ -249,15 +248,12 @@ def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
     N = 16000 after its first step): the rows of model B and of the friction switch are
     "not yet run", naming the missing ensemble, the others have verdicts, and the header
     counts them; paper_verdicts gives the same rows for the roles present as with all."""
-    from analysis.ensemble import ensemble_dataset
     from analysis.summary import claims_markdown
     from analysis.verdicts import NOT_YET, paper_verdicts
-    from formats.ensemble import read_ensemble
-    from test_ensemble import RADII, spectra
+    from test_ensemble import spectra
 
     path = tmp_path / "frictional.nc"
-    ensemble_dataset(spectra(8, seed=6), nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
-                     resamples=100).to_netcdf(path)
+    ds = synthetic_ensemble(path, spectra(8, seed=6), list(range(1, 9)), resamples=100)
     out = tmp_path / "claims.md"
     claims_markdown({"fA": path, "fl": path}, {"frictional": "fA", "frictionless": "fl"}, out, 0.95, None, (1, 4), 100)
     text = out.read_text()
@@ -267,8 +263,7 @@ def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
     assert sum("no model B ensemble at this N yet" in line for line in missing) == 2
     assert sum("no friction-switch ensemble at this N yet" in line for line in missing) == 2
     assert "4 not yet run" in text and f"**{NOT_YET}** for model B" in text
-    attrs = dict(read_ensemble(path).attrs)
-    ds = read_ensemble(path)
+    attrs = dict(ds.attrs)
     shells = (ds["C_radial_shell"].values, ds["C_radial_shell_error"].values)
     partial = paper_verdicts(attrs, None, attrs, None, shells, 0.95)
     full = paper_verdicts(attrs, attrs, attrs, attrs, shells, 0.95)

@@ -32,6 +32,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from engine.params import NEUTRAL_LATER_PARAMETERS
 from formats.packing import read_trace
 
 ROUNDOFF = 1e-13  # relative: the projection of a stored force vector on n and t
@@ -60,9 +61,15 @@ def accepted_stages(ds: xr.Dataset) -> list:
     return kept
 
 
+def final_state(attrs: dict) -> str:
+    """The packing's ``final_state`` ("balanced" or "as_relaxed") from its attributes; a
+    file from before the key existed was made balanced (engine.params.NEUTRAL_LATER_PARAMETERS)."""
+    return str(attrs.get("engine_final_state", NEUTRAL_LATER_PARAMETERS["final_state"]))
+
+
 def taken_as_relaxed(ds: xr.Dataset) -> bool:
     """Whether the packing is a relaxed state taken as it is (``final_state: as_relaxed``)."""
-    return str(ds.attrs.get("engine_final_state", "balanced")) == "as_relaxed"
+    return final_state(ds.attrs) == "as_relaxed"
 
 
 def balance_report(ds: xr.Dataset) -> str:
@@ -70,7 +77,7 @@ def balance_report(ds: xr.Dataset) -> str:
     return (f"max_force_residual = {float(ds.attrs['max_force_residual']):.3g}, max_torque_residual = "
             f"{float(ds.attrs['max_torque_residual']):.3g} (final_force_tolerance = "
             f"{float(ds.attrs['engine_final_force_tolerance']):.3g}; final_state = "
-            f"{ds.attrs.get('engine_final_state', 'balanced')})")
+            f"{final_state(ds.attrs)})")
 
 
 def elastic_normal_force(ds: xr.Dataset) -> np.ndarray:

@@ -17,7 +17,7 @@ from formats.structure import read_structure_file
 from formats.tables import read_csv, write_csv, write_text
 
 from .fits import paired_exponent_difference, paired_mean_difference
-from .packing_checks import packing_problems
+from .packing_checks import final_state, packing_problems
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (
@@ -72,7 +72,7 @@ def packings_table(packings: Iterable[tuple[str, str]], out: Path, root: Path = 
         problems = packing_problems(ds)
         rows.append(packing_statistics(ds) | {"checks": "; ".join(problems) if problems else "ok",
                      "path": packing, "mu": attrs["mu"], "model": attrs["model"], "protocol": attrs["protocol"],
-                     "rolling": attrs["engine_rolling"], "final_state": attrs.get("engine_final_state", "balanced"),
+                     "rolling": attrs["engine_rolling"], "final_state": final_state(attrs),
                      "n_particles": sizes["particle"], "seed": attrs["seed"], "pressure": attrs["pressure"],
                      "packing_fraction": attrs["packing_fraction"], "max_force_residual": attrs["max_force_residual"],
                      "max_torque_residual": attrs["max_torque_residual"], "n_contacts": sizes["contact"],
