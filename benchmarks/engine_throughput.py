@@ -23,7 +23,7 @@ from engine.cell import PeriodicCell
 from engine.initial_state import random_start
 from engine.lammps_system import create_system, read_state, world_rank, world_size
 from engine.params import engine_parameters
-from engine.runtime import start_lammps
+from engine.runtime import finalize_mpi, start_lammps
 from engine.state import DiskState
 from formats.tables import write_csv
 
@@ -100,3 +100,4 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+    finalize_mpi()  # the other ranks wait until rank 0 has written its table

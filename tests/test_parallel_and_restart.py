@@ -248,3 +248,29 @@ def test_a_resumed_run_can_undo_the_stage_before_its_checkpoint(tmp_path):
     for name in ("positions", "velocities", "omegas", "partners", "tangential_displacement"):
         assert np.array_equal(getattr(restored, name), getattr(before, name)), name
     assert restored.box_low == before.box_low and restored.box_high == before.box_high
+
+
+RANK_ZERO_WRITES_LATE = """
+import sys, time
+from pathlib import Path
+from engine.lammps_system import world_rank
+from engine.runtime import finalize_mpi, start_lammps
+lmp = start_lammps()
+late = world_rank(lmp) == 0
+lmp.close()
+if late:
+    time.sleep(2.0)  # longer than the other rank takes to leave
+    Path(sys.argv[1]).write_text("written")
+finalize_mpi()
+"""
+
+
+@pytest.mark.slow  # MPI ranks in subprocesses
+def test_no_rank_leaves_before_rank_zero_has_written(tmp_path):
+    # Without finalize_mpi, MPICH's launcher kills rank 0 as soon as rank 1 exits: the file
+    # is never written, and mpiexec still exits 0.
+    out = tmp_path / "written.txt"
+    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", RANK_ZERO_WRITES_LATE, str(out)],
+                         capture_output=True, text=True, timeout=120, cwd=TESTS)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert out.read_text() == "written"

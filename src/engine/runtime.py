@@ -13,23 +13,42 @@ from pathlib import Path
 
 from .build_plugin import plugin_path
 
-_MPI_LOADED = False
+_MPI_LIBRARY: ctypes.CDLL | None = None
 _PLUGIN_LOADED = False  # plugins are global to the process: later instances inherit them
 
 
 def load_mpi() -> None:
     """Make MPICH's shared library visible to ``liblammps.so`` (idempotent)."""
-    global _MPI_LOADED
-    if _MPI_LOADED:
+    global _MPI_LIBRARY
+    if _MPI_LIBRARY is not None:
         return
     for prefix in (Path(sys.prefix), Path(sys.base_prefix)):
         candidate = prefix / "lib" / "libmpi.so.12"
         if candidate.exists():
-            ctypes.CDLL(str(candidate), mode=ctypes.RTLD_GLOBAL)
+            _MPI_LIBRARY = ctypes.CDLL(str(candidate), mode=ctypes.RTLD_GLOBAL)
             break
     else:  # fall back on the system loader path
-        ctypes.CDLL("libmpi.so.12", mode=ctypes.RTLD_GLOBAL)
-    _MPI_LOADED = True
+        _MPI_LIBRARY = ctypes.CDLL("libmpi.so.12", mode=ctypes.RTLD_GLOBAL)
+
+
+def finalize_mpi() -> None:
+    """End MPI on this rank (``MPI_Finalize``) once every LAMMPS instance is closed; call it
+    last, just before a program run under ``mpiexec`` exits.
+
+    Why: MPICH's launcher kills the other ranks of a world as soon as one rank exits without
+    finalizing. A rank with nothing left to do would then kill rank 0 while it writes the
+    output file, and mpiexec would still exit 0 (seen with the wheel's MPICH 5.0). MPICH's
+    finalize waits for every rank, so no rank leaves before rank 0 has written. Nothing is
+    done where MPI was never started or is already finalized; no LAMMPS instance can be
+    made in this process afterwards.
+    """
+    if _MPI_LIBRARY is None:
+        return
+    started, finished = ctypes.c_int(0), ctypes.c_int(0)
+    _MPI_LIBRARY.MPI_Initialized(ctypes.byref(started))
+    _MPI_LIBRARY.MPI_Finalized(ctypes.byref(finished))
+    if started.value and not finished.value:
+        _MPI_LIBRARY.MPI_Finalize()
 
 
 def start_lammps(log: str | None = None, screen: bool = False, comm=None):

@@ -150,4 +150,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from .runtime import finalize_mpi
+
+    status = main()
+    finalize_mpi()  # every rank waits here until rank 0 has written the packing
+    sys.exit(status)
