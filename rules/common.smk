@@ -384,25 +384,55 @@ def asks_for_a_benchmark(arguments):
     return False
 
 
+def complete_at(condition, n):
+    """Whether N is a size of the condition and every one of its packings there is on disk."""
+    return n in condition_sizes(condition) and all(os.path.exists(path) for path in condition_packings(condition, n))
+
+
 def complete_roles(n):
     """The roles whose condition has every packing at N on disk, for the claims of a study
     in progress at one N (the reference's N = 16000, made condition by condition); the
     frictional role must be among them."""
     n = int(n)
     complete = {name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")
-                if n in condition_sizes(role(name))
-                and all(os.path.exists(path) for path in condition_packings(role(name), n))}
+                if complete_at(role(name), n)}
     if "frictional" not in complete:
         raise ValueError(f"claims_N{n}.md: the frictional role ({role('frictional')}) has not every packing "
                          f"at N = {n} yet")
     return complete
 
 
+def complete_comparisons_at(n):
+    """The rolling-sensitivity conditions ({condition: reference}) and the tests of a protocol
+    choice ({condition: [reference, choice]}) compared at N whose packings there, and their
+    reference role's, are all on disk: claims_N{n}.md shows them as claims.md does."""
+    n = int(n)
+    references = set(complete_roles(n).values())
+    rolling = {c: r for c, (r, size) in ROLLING_SENSITIVITY.items()
+               if size == n and r in references and complete_at(c, n)}
+    tests = {c: [r, choice] for c, (r, size, choice) in PROTOCOL_TESTS.items()
+             if size == n and r in references and complete_at(c, n)}
+    return rolling, tests
+
+
+def conditions_at(n):
+    """The conditions that claims_N{n}.md reads at N: the complete roles', then the complete
+    comparisons' (complete_comparisons_at)."""
+    rolling, tests = complete_comparisons_at(n)
+    return list(complete_roles(n).values()) + list(rolling) + list(tests)
+
+
 def claims_inputs_at(n):
-    """The inputs of claims_N{n}.md: the complete roles' ensembles and structure at N, and
-    their packings table."""
+    """The inputs of claims_N{n}.md: the complete roles' ensembles and structure at N, the
+    complete comparisons' ensembles with their references', and their packings table."""
     roles = complete_roles(n)
+    rolling, tests = complete_comparisons_at(n)
+    n = int(n)
     return {**{name: ensemble_path(c, n) for name, c in roles.items()},
             **{f"structure_{name}": structure_path(roles[name], n)
                for name in ("frictional", "frictionless") if name in roles},
+            **{f"rolling_{c}": ensemble_path(c, n) for c in rolling},
+            **{f"rolling_reference_{c}": ensemble_path(r, n) for c, r in rolling.items()},
+            **{f"test_{c}": ensemble_path(c, n) for c in tests},
+            **{f"test_reference_{c}": ensemble_path(r, n) for c, (r, _) in tests.items()},
             "packings": summary_path(f"packings_N{n}.csv"), "code": table_code("claims")}

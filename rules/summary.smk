@@ -82,16 +82,16 @@ else:
             "../scripts/claims.py"
 
     rule packings_table_at_size:
-        """packings.csv of the roles complete at one N (for claims_N{n}.md)."""
+        """packings.csv of the conditions claims_N{n}.md reads at N (conditions_at)."""
         input:
-            packings=lambda w: [p for c in complete_roles(w.n).values() for p in condition_packings(c, int(w.n))],
+            packings=lambda w: [p for c in conditions_at(w.n) for p in condition_packings(c, int(w.n))],
             code=table_code("packings_table"),
         output:
             summary_path("packings_N{n}.csv"),
         wildcard_constraints:
             n=r"\d+",
         params:
-            spectra=lambda w: [p for c in complete_roles(w.n).values() for p in condition_spectra(c, int(w.n))],
+            spectra=lambda w: [p for c in conditions_at(w.n) for p in condition_spectra(c, int(w.n))],
         log:
             f"{RESULTS}/logs/tables/packings_table_N{{n}}.log",
         conda:
@@ -101,7 +101,8 @@ else:
 
     rule claims_at_size:
         """The paper's claims at one N of a study in progress, from the roles whose packings
-        there are all made; the claims of the others are "not yet run"
+        there are all made, with the rolling sensitivity and the protocol tests complete
+        there; the claims of the other roles are "not yet run"
         (./study.sh results/reference/summary/claims_N16000.md --configfile config/reference.yaml)."""
         input:
             unpack(lambda w: claims_inputs_at(w.n)),
@@ -114,8 +115,8 @@ else:
             resamples=ANALYSIS["resamples"],
             low_shells=lambda w: nu_shells(int(w.n)),
             roles=lambda w: complete_roles(w.n),
-            rolling_sensitivity={},
-            protocol_tests={},
+            rolling_sensitivity=lambda w: complete_comparisons_at(w.n)[0],
+            protocol_tests=lambda w: complete_comparisons_at(w.n)[1],
         log:
             f"{RESULTS}/logs/tables/claims_N{{n}}.log",
         conda:

@@ -398,7 +398,8 @@ def test_a_bad_engine_value_of_a_condition_is_refused_before_any_job(project, en
 def test_claims_at_one_size_of_a_study_in_progress_take_the_complete_roles(project):
     """claims_N64.md with only frictional_A's and frictionless's packings there (files
     standing for them): its claims read those two ensembles and their structure, its
-    packings table their packings alone; without frictional_A's it is refused, naming why."""
+    packings table their packings alone; without frictional_A's it is refused, naming why;
+    once the protocol test's packings are there too, it is compared as in claims.md."""
     made = [project / "results" / "packings" / c / "N64" / f"seed{s}.nc"
             for c in ("frictional_A", "frictionless") for s in (1, 2, 3)]
     try:
@@ -418,7 +419,19 @@ def test_claims_at_one_size_of_a_study_in_progress_take_the_complete_roles(proje
         assert "results/ensembles/frictional_A/N64.nc" in claims and "results/ensembles/frictionless/N64.nc" in claims
         assert "frictional_B" not in claims and "switch" not in claims and "results/summary/packings_N64.csv" in claims
         assert "results/structure/frictionless/N64.nc" in claims
+        assert "test_literal_schedule" not in claims  # its packings are not made yet
         assert not re.search(r"^packing +\d+$", out, re.MULTILINE)  # nothing is simulated for it
+        tested = [project / "results" / "packings" / "test_literal_schedule" / "N64" / f"seed{s}.nc" for s in (1, 2)]
+        made += tested
+        for path in tested:  # the protocol test complete too: compared with its reference as in claims.md
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(b"stands for a packing")
+        out = snakemake(project, "-n", "results/summary/claims_N64.md", "--configfile", "config/ci.yaml").stdout
+        claims = out[out.index("rule claims_at_size:"):]
+        assert "results/ensembles/test_literal_schedule/N64.nc" in claims[:claims.index("output:")]
+        table = out[out.index("rule packings_table_at_size:"):]
+        assert "results/packings/test_literal_schedule/N64/seed2.nc" in table[:table.index("output:")]
+        assert not re.search(r"^packing +\d+$", out, re.MULTILINE)
     finally:  # only what this test made: later tests check that a refused run leaves no results/
         for path in made:
             path.unlink(missing_ok=True)
