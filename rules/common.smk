@@ -415,6 +415,18 @@ def complete_comparisons_at(n):
     return rolling, tests
 
 
+def comparisons_not_yet_run_at(n):
+    """{condition: what it varies} for the rolling-sensitivity conditions and protocol tests
+    compared at N that complete_comparisons_at leaves out: claims_N{n}.md lists them."""
+    n = int(n)
+    rolling, tests = complete_comparisons_at(n)
+    pending = {c: f"the rolling convention, against {r}" for c, (r, size) in ROLLING_SENSITIVITY.items()
+               if size == n and c not in rolling}
+    pending.update({c: f"{choice}, against {r}" for c, (r, size, choice) in PROTOCOL_TESTS.items()
+                    if size == n and c not in tests})
+    return pending
+
+
 def conditions_at(n):
     """The conditions that claims_N{n}.md reads at N: the complete roles', then the complete
     comparisons' (complete_comparisons_at)."""

@@ -72,6 +72,7 @@ else:
             roles={name: role(name) for name in ("frictional", "frictional_B", "frictionless", "switch")},
             rolling_sensitivity={c: r for c, (r, _) in ROLLING_SENSITIVITY.items()},
             protocol_tests={c: [r, choice] for c, (r, _, choice) in PROTOCOL_TESTS.items()},
+            not_yet_run={},
         log:
             f"{RESULTS}/logs/tables/claims.log",
         benchmark:
@@ -117,6 +118,7 @@ else:
             roles=lambda w: complete_roles(w.n),
             rolling_sensitivity=lambda w: complete_comparisons_at(w.n)[0],
             protocol_tests=lambda w: complete_comparisons_at(w.n)[1],
+            not_yet_run=lambda w: comparisons_not_yet_run_at(w.n),
         log:
             f"{RESULTS}/logs/tables/claims_N{{n}}.log",
         conda:

@@ -11,6 +11,7 @@ import sys
 import numpy as np
 
 from engine.lammps_system import read_forces, read_state, world_rank, world_size
+from engine.runtime import finalize_mpi
 from engine_helpers import lammps_with, law, random_overlapping_state
 
 
@@ -30,3 +31,4 @@ def main(out: str, steps: int = 200) -> None:
 
 if __name__ == "__main__":
     main(sys.argv[1])
+    finalize_mpi()  # no rank's exit may end rank 0 while it saves

@@ -250,27 +250,41 @@ def test_a_resumed_run_can_undo_the_stage_before_its_checkpoint(tmp_path):
     assert restored.box_low == before.box_low and restored.box_high == before.box_high
 
 
-RANK_ZERO_WRITES_LATE = """
-import sys, time
-from pathlib import Path
-from engine.lammps_system import world_rank
-from engine.runtime import finalize_mpi, start_lammps
-lmp = start_lammps()
-late = world_rank(lmp) == 0
-lmp.close()
-if late:
-    time.sleep(2.0)  # longer than the other rank takes to leave
-    Path(sys.argv[1]).write_text("written")
-finalize_mpi()
+
+# engine.simulate run as mpiexec runs it, with rank 0's write of the packing made 2 s slower
+# than the other rank takes to leave
+SIMULATE_WITH_A_SLOW_WRITE = """
+import runpy, sys, time
+import formats.netcdf
+
+write = formats.netcdf.write_atomically
+formats.netcdf.write_atomically = lambda *args, **kwargs: (time.sleep(2.0), write(*args, **kwargs))[1]
+sys.argv = ["engine.simulate"] + sys.argv[1:]
+runpy.run_module("engine.simulate", run_name="__main__")
 """
 
 
 @pytest.mark.slow  # MPI ranks in subprocesses
-def test_no_rank_leaves_before_rank_zero_has_written(tmp_path):
-    # Without finalize_mpi, MPICH's launcher kills rank 0 as soon as rank 1 exits: the file
-    # is never written, and mpiexec still exits 0.
-    out = tmp_path / "written.txt"
-    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", RANK_ZERO_WRITES_LATE, str(out)],
-                         capture_output=True, text=True, timeout=120, cwd=TESTS)
+def test_no_rank_leaves_before_rank_zero_has_written_the_packing(tmp_path):
+    # Without finalize_mpi at the end of a successful run, MPICH's launcher kills rank 0 as
+    # soon as rank 1 exits: the packing is never written, and mpiexec still exits 0.
+    out = tmp_path / "packing.nc"
+    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", SIMULATE_WITH_A_SLOW_WRITE,
+                          "--n-particles", "64", "--seed", "7", "--out", str(out),
+                          "--config", str(TESTS / "fast_engine.yaml"), "--quiet"],
+                         capture_output=True, text=True, timeout=300, cwd=TESTS)
     assert run.returncode == 0, run.stdout + run.stderr
-    assert out.read_text() == "written"
+    assert read_packing(out).attrs["n_particles"] == 64
+
+
+@pytest.mark.slow  # MPI ranks in subprocesses
+def test_a_failing_run_on_two_ranks_ends_with_its_error(tmp_path):
+    # a failing rank must not finalize (the launcher then ends the others): a bad config
+    # refused on both ranks ends the run at once, non-zero, naming the problem
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("engine:\n  strain_rate: -1.0\n")
+    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-m", "engine.simulate", "--n-particles", "64",
+                          "--seed", "7", "--out", str(tmp_path / "p.nc"), "--config", str(bad), "--quiet"],
+                         capture_output=True, text=True, timeout=120, cwd=TESTS)
+    assert run.returncode != 0 and "strain_rate" in run.stderr
+    assert not (tmp_path / "p.nc").exists()

@@ -247,7 +247,8 @@ def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
     """claims_markdown with the frictional and frictionless roles alone (the reference's
     N = 16000 after its first step): the rows of model B and of the friction switch are
     "not yet run", naming the missing ensemble, the others have verdicts, and the header
-    counts them; paper_verdicts gives the same rows for the roles present as with all."""
+    counts them; a comparison whose packings are not made is listed as such; paper_verdicts
+    gives the same rows for the roles present as with all."""
     from analysis.summary import claims_markdown
     from analysis.verdicts import NOT_YET, paper_verdicts
     from test_ensemble import spectra
@@ -255,8 +256,11 @@ def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
     path = tmp_path / "frictional.nc"
     ds = synthetic_ensemble(path, spectra(8, seed=6), list(range(1, 9)), resamples=100)
     out = tmp_path / "claims.md"
-    claims_markdown({"fA": path, "fl": path}, {"frictional": "fA", "frictionless": "fl"}, out, 0.95, None, (1, 4), 100)
+    claims_markdown({"fA": path, "fl": path}, {"frictional": "fA", "frictionless": "fl"}, out, 0.95, None, (1, 4), 100,
+                    not_yet_run={"test_dilute": "initial_packing_fraction: 0.1, against fA"})
     text = out.read_text()
+    pending = text[text.index("## Comparisons not yet run at this N"):]
+    assert "- test_dilute: initial_packing_fraction: 0.1, against fA" in pending
     rows = [line for line in text.splitlines() if line.startswith("| ") and "**" in line]
     missing = [line for line in rows if f"**{NOT_YET}**" in line]
     assert len(missing) == 4  # model B's two rows, the switch's two

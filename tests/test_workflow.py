@@ -423,9 +423,11 @@ def test_claims_at_one_size_of_a_study_in_progress_take_the_complete_roles(proje
         assert not re.search(r"^packing +\d+$", out, re.MULTILINE)  # nothing is simulated for it
         tested = [project / "results" / "packings" / "test_literal_schedule" / "N64" / f"seed{s}.nc" for s in (1, 2)]
         made += tested
-        for path in tested:  # the protocol test complete too: compared with its reference as in claims.md
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_bytes(b"stands for a packing")
+        tested[0].parent.mkdir(parents=True, exist_ok=True)
+        tested[0].write_bytes(b"stands for a packing")  # one of its two packings: not yet compared
+        out = snakemake(project, "-n", "results/summary/claims_N64.md", "--configfile", "config/ci.yaml").stdout
+        assert "test_literal_schedule" not in out[out.index("rule claims_at_size:"):]
+        tested[1].write_bytes(b"stands for a packing")  # complete: compared with its reference as in claims.md
         out = snakemake(project, "-n", "results/summary/claims_N64.md", "--configfile", "config/ci.yaml").stdout
         claims = out[out.index("rule claims_at_size:"):]
         assert "results/ensembles/test_literal_schedule/N64.nc" in claims[:claims.index("output:")]

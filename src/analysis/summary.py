@@ -334,7 +334,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                     structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
                     packings_csv: Path | None = None,
                     sensitivity: dict[str, tuple[Path, Path, str]] | None = None,
-                    tests: dict[str, tuple[Path, Path, str, str]] | None = None) -> None:
+                    tests: dict[str, tuple[Path, Path, str, str]] | None = None,
+                    not_yet_run: dict[str, str] | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
@@ -343,7 +344,9 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     role left out, one a study in progress has not finished, are "not yet run"); ``sensitivity``: the conditions that differ
     from a role's condition only in the rolling convention -> (their ensemble at their
     largest N, that condition's at that N, its name); ``tests``: the tests of a protocol
-    choice -> (their ensemble, the role condition's at that N, its name, the choice)."""
+    choice -> (their ensemble, the role condition's at that N, its name, the choice);
+    ``not_yet_run``: the comparisons of this N whose packings are not all made yet -> what
+    each varies (listed as such, so that none vanishes without a trace)."""
     opened: dict[str, xr.Dataset] = {}
 
     def ensemble(path: Path) -> xr.Dataset:  # each file read once (a role's may also be a sensitivity reference)
@@ -409,6 +412,10 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         lines += rolling_sensitivity_lines(rolled, confidence, resamples)
     if tested:
         lines += protocol_test_lines(tested, confidence, resamples)
+    if not_yet_run:
+        lines += ["", "## Comparisons not yet run at this N", "",
+                  "Their packings at this N are not all made yet:", ""]
+        lines += [f"- {condition}: {varied}" for condition, varied in not_yet_run.items()]
     if packings_csv is not None:
         entries = [(role, condition, max(sizes)) for role, condition in roles.items()]
         role_of = {condition: role for role, condition in roles.items()}

@@ -33,14 +33,15 @@ def load_mpi() -> None:
 
 def finalize_mpi() -> None:
     """End MPI on this rank (``MPI_Finalize``) once every LAMMPS instance is closed; call it
-    last, just before a program run under ``mpiexec`` exits.
+    last, just before a program run under ``mpiexec`` exits *successfully*.
 
     Why: MPICH's launcher kills the other ranks of a world as soon as one rank exits without
-    finalizing. A rank with nothing left to do would then kill rank 0 while it writes the
-    output file, and mpiexec would still exit 0 (seen with the wheel's MPICH 5.0). MPICH's
-    finalize waits for every rank, so no rank leaves before rank 0 has written. Nothing is
-    done where MPI was never started or is already finalized; no LAMMPS instance can be
-    made in this process afterwards.
+    having finalized. A rank with nothing left to do would then kill rank 0 while it writes
+    the output file, and mpiexec would still exit 0 (seen with the wheel's MPICH 5.0). A rank
+    that has finalized no longer sets off that cleanup when it exits. A failing rank must
+    not call it: its exit without finalizing is what ends the other ranks, which may be
+    waiting for it in a collective. Nothing is done where MPI was never started or is
+    already finalized; no LAMMPS instance can be made in this process afterwards.
     """
     if _MPI_LIBRARY is None:
         return

@@ -153,5 +153,6 @@ if __name__ == "__main__":
     from .runtime import finalize_mpi
 
     status = main()
-    finalize_mpi()  # every rank waits here until rank 0 has written the packing
+    if status == 0:  # a failing rank leaves unfinalized, so that the launcher ends the others
+        finalize_mpi()  # no rank's exit may now end rank 0 while it writes the packing
     sys.exit(status)
