@@ -136,3 +136,17 @@ def test_a_stale_spectrum_is_refused_naming_it(tmp_path, capsys):
     with pytest.raises(SystemExit):
         main([*map(str, spectra_paths), "--out", str(tmp_path / "g.nc"), *common, "--packings", str(packings[0])])
     assert "--packings: 1 files for 3 spectra" in capsys.readouterr().err
+
+
+def test_the_resamples_warning_asks_for_a_number_that_can_be_run():
+    from analysis.ensemble import PRACTICAL_RESAMPLES, resamples_warning
+    from analysis.fits import expanded_tail
+
+    assert resamples_warning(2000, 0.95, 16) is None  # the reference's: ~30 draws beyond each end
+    tail = expanded_tail(0.95, 5)
+    few = resamples_warning(100, 0.95, 5)  # too few draws, and more of them cure it
+    assert few is not None and f"use at least {int(np.ceil(10 / tail))}" in few
+    assert resamples_warning(int(np.ceil(10 / tail)), 0.95, 5) is None
+    two = resamples_warning(200, 0.95, 2)  # the expanded tail at n = 2 is ~1e-72: more samples are the cure
+    assert two is not None and "use more samples" in two and "use at least" not in two
+    assert 10 / expanded_tail(0.95, 2) > PRACTICAL_RESAMPLES

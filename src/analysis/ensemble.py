@@ -281,6 +281,25 @@ def argument_problems(args: argparse.Namespace) -> list[str]:
     return problems or writable_output("--out", args.out)  # the output folder made only if all is well
 
 
+# resamples beyond which no run is practical: more samples, not more draws, are then the cure
+PRACTICAL_RESAMPLES = 10**7
+
+
+def resamples_warning(resamples: int, confidence: float, samples: int) -> str | None:
+    """Why ``resamples`` bootstrap draws over ``samples`` samples are too few for the
+    expanded ``confidence`` interval (fewer than 10 draws beyond each end), with the cure;
+    None when they are enough."""
+    tail = expanded_tail(confidence, samples)
+    if resamples * tail >= 10:
+        return None
+    needed = 10 / tail
+    cure = (f"use at least {int(np.ceil(needed))}" if needed <= PRACTICAL_RESAMPLES else
+            f"no practical number of resamples reaches it over {samples} samples (it would take ~{needed:.0e}): "
+            f"use more samples")
+    return (f"{resamples} resamples leave {resamples * tail:.2g} draws beyond each end of the {confidence:g} "
+            f"interval over {samples} samples: its ends are nearly the extreme draws; {cure}")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("spectra", type=Path, nargs="+")
@@ -321,11 +340,8 @@ def main(argv: list[str] | None = None) -> int:
         if len(spectra) < FEW_SAMPLES:
             print(f"warning: {len(spectra)} samples: bootstrap intervals over so few samples are unreliable "
                   f"(degenerate with 2); use at least {FEW_SAMPLES}", file=sys.stderr)
-        if len(spectra) >= 2 and (tail_draws := args.resamples * expanded_tail(args.confidence, len(spectra))) < 10:
-            print(f"warning: {args.resamples} resamples leave {tail_draws:.1f} draws beyond each end of the "
-                  f"{args.confidence:g} interval over {len(spectra)} samples: its ends are nearly the extreme "
-                  f"draws; use at least {int(np.ceil(10 / expanded_tail(args.confidence, len(spectra))))}",
-                  file=sys.stderr)
+        if len(spectra) >= 2 and (warning := resamples_warning(args.resamples, args.confidence, len(spectra))):
+            print(f"warning: {warning}", file=sys.stderr)
         write_atomically(result, args.out)
         a = result.attrs
         return (f"{a['n_samples']} samples, nu = {a['nu']:.3f} [{a['nu_low']:.3f}, {a['nu_high']:.3f}], "
