@@ -8,7 +8,7 @@
 #              ensembles first (a first result within the run)
 #   N16000-1   frictional_A and frictionless at N = 16000, seeds alternating (A1, F1, A2, ...)
 #   N16000-2   switch and frictional_B at N = 16000, seeds alternating
-#   protocol-tests  the tests of the protocol's unstated choices (the test_* conditions) at
+#   protocol-tests  the tests of the protocol's unstated choices (the conditions with an engine section of their own) at
 #              N = 2048, seed by seed, two packings at a time on one rank each
 #   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
 #   finished (and committed) after ~30 min rather than two after ~1 h.
@@ -51,17 +51,24 @@ paper_scale_packings() {
   scripts/commit_reference.sh once
 }
 
-# the test_* conditions of config/reference.yaml at N = 2048, one seed of every test after
+# the protocol tests of config/reference.yaml (N = 2048), one seed of every test after
 # another (seed 1 of each first), two packings at a time on one rank each
 protocol_test_packings() {
-  local seed condition targets=()
-  local conditions
-  conditions=$(sed -n 's/^  - {name: \(test_[A-Za-z0-9_]*\),.*/\1/p' config/reference.yaml)
-  for seed in 1 2 3 4 5 6 7 8; do
-    for condition in $conditions; do
-      targets+=("results/reference/packings/${condition}/N2048/seed${seed}.nc")
-    done
-  done
+  local targets=()
+  bash scripts/setup_env.sh  # the YAML reader below is the virtual environment's
+  # the tests are the conditions with an engine section of their own (as the workflow reads
+  # them); each packing's path at the condition's largest N, one seed after another
+  mapfile -t targets < <(.venv/bin/python - <<'PY'
+import yaml
+
+conditions = [c for c in yaml.safe_load(open("config/reference.yaml"))["conditions"] if c.get("engine")]
+for seed in range(1, max((c["samples"] for c in conditions), default=0) + 1):
+    for c in conditions:  # a test names its own samples and sizes
+        if seed <= c["samples"]:
+            print(f"results/reference/packings/{c['name']}/N{max(c['sizes'])}/seed{seed}.nc")
+PY
+  )
+  [ "${#targets[@]}" -gt 0 ] || { echo "reference_study.sh: no protocol test in config/reference.yaml" >&2; exit 2; }
   ./study.sh "${targets[@]}" --cores 2 "${extra[@]}" --configfile config/reference.yaml \
     || echo "$(date -u +%FT%TZ) a protocol-test packing failed: see its log under results/reference/logs/packing"
   scripts/commit_reference.sh once
