@@ -56,18 +56,26 @@ paper_scale_packings() {
 protocol_test_packings() {
   local targets=()
   bash scripts/setup_env.sh  # the YAML reader below is the virtual environment's
-  # the tests are the conditions with an engine section of their own (as the workflow reads
-  # them); each packing's path at the condition's largest N, one seed after another
-  mapfile -t targets < <(.venv/bin/python - <<'PY'
+  # the tests: the conditions with an engine section of their own, each with the sizes and
+  # samples config/reference.yaml gives it; each packing's path at its largest N, one seed
+  # after another (an assignment, so that a failure of the reader stops the script)
+  local list
+  list=$(.venv/bin/python - <<'PY'
+import sys
+
 import yaml
 
-conditions = [c for c in yaml.safe_load(open("config/reference.yaml"))["conditions"] if c.get("engine")]
-for seed in range(1, max((c["samples"] for c in conditions), default=0) + 1):
-    for c in conditions:  # a test names its own samples and sizes
+tests = [c for c in yaml.safe_load(open("config/reference.yaml"))["conditions"] if c.get("engine")]
+for c in tests:
+    if not isinstance(c.get("samples"), int) or not c.get("sizes"):
+        sys.exit(f"reference_study.sh: protocol test {c['name']} needs its own samples and sizes")
+for seed in range(1, max((c["samples"] for c in tests), default=0) + 1):
+    for c in tests:
         if seed <= c["samples"]:
             print(f"results/reference/packings/{c['name']}/N{max(c['sizes'])}/seed{seed}.nc")
 PY
   )
+  [ -n "$list" ] && mapfile -t targets <<< "$list"
   [ "${#targets[@]}" -gt 0 ] || { echo "reference_study.sh: no protocol test in config/reference.yaml" >&2; exit 2; }
   ./study.sh "${targets[@]}" --cores 2 "${extra[@]}" --configfile config/reference.yaml \
     || echo "$(date -u +%FT%TZ) a protocol-test packing failed: see its log under results/reference/logs/packing"

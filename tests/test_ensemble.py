@@ -150,3 +150,4 @@ def test_the_resamples_warning_asks_for_a_number_that_can_be_run():
     two = resamples_warning(200, 0.95, 2)  # the expanded tail at n = 2 is ~1e-72: more samples are the cure
     assert two is not None and "use more samples" in two and "use at least" not in two
     assert 10 / expanded_tail(0.95, 2) > PRACTICAL_RESAMPLES
+    assert expanded_tail(0.999, 2) == 0.0 and "use more samples" in resamples_warning(10**6, 0.999, 2)

@@ -277,14 +277,33 @@ def test_no_rank_leaves_before_rank_zero_has_written_the_packing(tmp_path):
     assert read_packing(out).attrs["n_particles"] == 64
 
 
+# engine.simulate on 2 ranks where rank 0 alone fails as the protocol starts, while rank 1
+# runs on into the protocol's collectives and waits there for it
+SIMULATE_FAILING_ON_RANK_ZERO = """
+import os, runpy, sys
+import engine.protocol
+
+run = engine.protocol.JammingProtocol.run
+
+def fail_on_rank_zero(self):
+    if os.environ.get("PMI_RANK") == "0":
+        raise ValueError("rank 0 fails here (test)")
+    return run(self)
+
+engine.protocol.JammingProtocol.run = fail_on_rank_zero
+sys.argv = ["engine.simulate"] + sys.argv[1:]
+runpy.run_module("engine.simulate", run_name="__main__")
+"""
+
+
 @pytest.mark.slow  # MPI ranks in subprocesses
-def test_a_failing_run_on_two_ranks_ends_with_its_error(tmp_path):
-    # a failing rank must not finalize (the launcher then ends the others): a bad config
-    # refused on both ranks ends the run at once, non-zero, naming the problem
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("engine:\n  strain_rate: -1.0\n")
-    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-m", "engine.simulate", "--n-particles", "64",
-                          "--seed", "7", "--out", str(tmp_path / "p.nc"), "--config", str(bad), "--quiet"],
+def test_a_rank_that_fails_alone_ends_the_run(tmp_path):
+    # the failing rank must not finalize (it would wait there for rank 1, which waits for it
+    # in a collective): it aborts, the run ends at once, non-zero, with the error named
+    out = tmp_path / "p.nc"
+    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", SIMULATE_FAILING_ON_RANK_ZERO,
+                          "--n-particles", "64", "--seed", "7", "--out", str(out),
+                          "--config", str(TESTS / "fast_engine.yaml"), "--quiet"],
                          capture_output=True, text=True, timeout=120, cwd=TESTS)
-    assert run.returncode != 0 and "strain_rate" in run.stderr
-    assert not (tmp_path / "p.nc").exists()
+    assert run.returncode != 0 and "rank 0 fails here (test)" in run.stderr
+    assert not out.exists()

@@ -292,7 +292,7 @@ def resamples_warning(resamples: int, confidence: float, samples: int) -> str | 
     tail = expanded_tail(confidence, samples)
     if resamples * tail >= 10:
         return None
-    needed = 10 / tail
+    needed = 10 / tail if tail > 0 else float("inf")  # the tail underflows at high confidence
     cure = (f"use at least {int(np.ceil(needed))}" if needed <= PRACTICAL_RESAMPLES else
             f"no practical number of resamples reaches it over {samples} samples (it would take ~{needed:.0e}): "
             f"use more samples")

@@ -39,17 +39,45 @@ def finalize_mpi() -> None:
     having finalized. A rank with nothing left to do would then kill rank 0 while it writes
     the output file, and mpiexec would still exit 0 (seen with the wheel's MPICH 5.0). A rank
     that has finalized no longer sets off that cleanup when it exits. A failing rank must
-    not call it: its exit without finalizing is what ends the other ranks, which may be
-    waiting for it in a collective. Nothing is done where MPI was never started or is
+    not call it (the others may be waiting for it in a collective): it calls
+    ``abort_mpi_world``. Nothing is done where MPI was never started or is
     already finalized; no LAMMPS instance can be made in this process afterwards.
     """
+    if mpi_running():
+        _MPI_LIBRARY.MPI_Finalize()
+
+
+# MPICH's handle of MPI_COMM_WORLD (mpi.h: #define MPI_COMM_WORLD ((MPI_Comm)0x44000000)); the
+# wheel's LAMMPS is built against MPICH, whose ABI this is
+_MPICH_COMM_WORLD = ctypes.c_int(0x44000000)
+
+
+def mpi_running() -> bool:
+    """Whether this process has started MPI and not yet finalized it."""
     if _MPI_LIBRARY is None:
-        return
+        return False
     started, finished = ctypes.c_int(0), ctypes.c_int(0)
     _MPI_LIBRARY.MPI_Initialized(ctypes.byref(started))
     _MPI_LIBRARY.MPI_Finalized(ctypes.byref(finished))
-    if started.value and not finished.value:
-        _MPI_LIBRARY.MPI_Finalize()
+    return bool(started.value) and not finished.value
+
+
+def abort_mpi_world(status: int) -> None:
+    """End every rank of a run on several MPI ranks (``MPI_Abort`` on MPI_COMM_WORLD, with
+    ``status``) from a rank that failed; nothing on one rank or where MPI is not running.
+
+    Why: the other ranks may be waiting for this one in a collective. MPICH's mpiexec kills
+    them when a rank exits unfinalized, but srun by default does not, and they would wait
+    until the job's time limit.
+    """
+    if not mpi_running():
+        return
+    size = ctypes.c_int(1)
+    _MPI_LIBRARY.MPI_Comm_size(_MPICH_COMM_WORLD, ctypes.byref(size))
+    if size.value > 1:
+        sys.stdout.flush()
+        sys.stderr.flush()  # the error line first: MPI_Abort does not return
+        _MPI_LIBRARY.MPI_Abort(_MPICH_COMM_WORLD, ctypes.c_int(status))
 
 
 def start_lammps(log: str | None = None, screen: bool = False, comm=None):

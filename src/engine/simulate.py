@@ -150,9 +150,11 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    from .runtime import finalize_mpi
+    from .runtime import abort_mpi_world, finalize_mpi
 
     status = main()
-    if status == 0:  # a failing rank leaves unfinalized, so that the launcher ends the others
+    if status == 0:
         finalize_mpi()  # no rank's exit may now end rank 0 while it writes the packing
+    else:
+        abort_mpi_world(status)  # the other ranks may be waiting for this one
     sys.exit(status)
