@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 
 from analysis.packing_checks import contact_components
@@ -58,3 +62,18 @@ def contact_force_components(ds) -> tuple[np.ndarray, np.ndarray]:
     """Normal and tangential components (F_n, F_t) of each contact force of a packing
     file, along the branch vector and its rotation by +90 degrees."""
     return contact_components(ds["branch"].values, ds["force"].values)
+
+
+TESTS = Path(__file__).resolve().parent
+MPIEXEC = Path(sys.prefix) / "bin" / "mpiexec"
+
+
+def simulate_on_two_ranks(out: Path, prelude: str = "", timeout: float = 300) -> subprocess.CompletedProcess:
+    """engine.simulate as mpiexec runs it on 2 ranks (64 disks, seed 7, tests/fast_engine.yaml),
+    after ``prelude`` (Python run first in each rank, e.g. to patch a function); its output
+    captured, its exit status left to the caller."""
+    script = f"{prelude}\nimport runpy, sys\nsys.argv = ['engine.simulate'] + sys.argv[1:]\n" \
+             "runpy.run_module('engine.simulate', run_name='__main__')\n"
+    return subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", script, "--n-particles", "64", "--seed", "7",
+                           "--out", str(out), "--config", str(TESTS / "fast_engine.yaml"), "--quiet"],
+                          capture_output=True, text=True, timeout=timeout, cwd=TESTS)

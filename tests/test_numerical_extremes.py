@@ -4,8 +4,6 @@ largest N, are in the benchmark target: rules/benchmarks.smk.)"""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,12 +14,11 @@ from engine.contact_law import evaluate_contacts
 from engine.lammps_system import read_forces, read_state
 from engine.simulate import make_packing, parameters_from_args
 from engine.state import DiskState
-from engine_helpers import contact_force_components, lammps_with, law, random_overlapping_state
+from engine_helpers import contact_force_components, lammps_with, law, random_overlapping_state, simulate_on_two_ranks
 from formats.packing import read_packing
 
 TESTS = Path(__file__).resolve().parent
 FAST = TESTS / "fast_engine.yaml"
-MPIEXEC = Path(sys.prefix) / "bin" / "mpiexec"
 
 
 def assert_valid_packing(ds, params) -> None:
@@ -141,9 +138,8 @@ def test_slip_rule_never_exceeds_the_cap_nor_creates_energy(model):
 
 
 def run_simulate_on_two_ranks(out: Path) -> None:
-    subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-m", "engine.simulate", "--n-particles", "64",
-                    "--seed", "7", "--out", str(out), "--config", str(FAST), "--quiet"],
-                   check=True, timeout=300, cwd=TESTS)
+    run = simulate_on_two_ranks(out)
+    assert run.returncode == 0, run.stdout + run.stderr
 
 
 @pytest.mark.slow  # MPI ranks in subprocesses

@@ -26,7 +26,7 @@ from engine.lammps_system import (
     translate_cell,
 )
 from engine.runtime import start_lammps
-from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state
+from engine_helpers import TEST_CHECKS, lammps_with, law, random_overlapping_state, simulate_on_two_ranks
 from formats.packing import read_packing
 
 TESTS = Path(__file__).resolve().parent
@@ -251,16 +251,13 @@ def test_a_resumed_run_can_undo_the_stage_before_its_checkpoint(tmp_path):
 
 
 
-# engine.simulate run as mpiexec runs it, with rank 0's write of the packing made 2 s slower
-# than the other rank takes to leave
-SIMULATE_WITH_A_SLOW_WRITE = """
-import runpy, sys, time
+# rank 0's write of the packing made 2 s slower than the other rank takes to leave
+SLOW_WRITE = """
+import time
 import formats.netcdf
 
 write = formats.netcdf.write_atomically
 formats.netcdf.write_atomically = lambda *args, **kwargs: (time.sleep(2.0), write(*args, **kwargs))[1]
-sys.argv = ["engine.simulate"] + sys.argv[1:]
-runpy.run_module("engine.simulate", run_name="__main__")
 """
 
 
@@ -269,18 +266,15 @@ def test_no_rank_leaves_before_rank_zero_has_written_the_packing(tmp_path):
     # Without finalize_mpi at the end of a successful run, MPICH's launcher kills rank 0 as
     # soon as rank 1 exits: the packing is never written, and mpiexec still exits 0.
     out = tmp_path / "packing.nc"
-    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", SIMULATE_WITH_A_SLOW_WRITE,
-                          "--n-particles", "64", "--seed", "7", "--out", str(out),
-                          "--config", str(TESTS / "fast_engine.yaml"), "--quiet"],
-                         capture_output=True, text=True, timeout=300, cwd=TESTS)
+    run = simulate_on_two_ranks(out, SLOW_WRITE)
     assert run.returncode == 0, run.stdout + run.stderr
     assert read_packing(out).attrs["n_particles"] == 64
 
 
-# engine.simulate on 2 ranks where rank 0 alone fails as the protocol starts, while rank 1
-# runs on into the protocol's collectives and waits there for it
-SIMULATE_FAILING_ON_RANK_ZERO = """
-import os, runpy, sys
+# rank 0 alone fails as the protocol starts, while rank 1 runs on into the protocol's
+# collectives and waits there for it
+FAILING_ON_RANK_ZERO = """
+import os
 import engine.protocol
 
 run = engine.protocol.JammingProtocol.run
@@ -291,8 +285,6 @@ def fail_on_rank_zero(self):
     return run(self)
 
 engine.protocol.JammingProtocol.run = fail_on_rank_zero
-sys.argv = ["engine.simulate"] + sys.argv[1:]
-runpy.run_module("engine.simulate", run_name="__main__")
 """
 
 
@@ -301,9 +293,6 @@ def test_a_rank_that_fails_alone_ends_the_run(tmp_path):
     # the failing rank must not finalize (it would wait there for rank 1, which waits for it
     # in a collective): it aborts, the run ends at once, non-zero, with the error named
     out = tmp_path / "p.nc"
-    run = subprocess.run([str(MPIEXEC), "-n", "2", sys.executable, "-c", SIMULATE_FAILING_ON_RANK_ZERO,
-                          "--n-particles", "64", "--seed", "7", "--out", str(out),
-                          "--config", str(TESTS / "fast_engine.yaml"), "--quiet"],
-                         capture_output=True, text=True, timeout=120, cwd=TESTS)
+    run = simulate_on_two_ranks(out, FAILING_ON_RANK_ZERO, timeout=120)
     assert run.returncode != 0 and "rank 0 fails here (test)" in run.stderr
     assert not out.exists()
