@@ -321,8 +321,10 @@ def figure_inputs():
             **{f"reference_{c}": ensemble_path(r, n) for c, (r, n, _) in PROTOCOL_TESTS.items()}}
     if len(SIZES) >= 2:
         available["finite_size"] = {"exponents": summary_path("exponents.csv")}
+        available["low_k_sizes"] = {f"{c}_N{n}": ensemble_path(c, n) for c in dict.fromkeys(ROLES.values())
+                                    if c in CONDITIONS for n in condition_sizes(c)}
     else:
-        print("skipping finite_size: the study has one size (config sizes:)", file=sys.stderr)
+        print("skipping finite_size and low_k_sizes: the study has one size (config sizes:)", file=sys.stderr)
     return available
 
 
@@ -447,4 +449,13 @@ def claims_inputs_at(n):
             **{f"rolling_reference_{c}": ensemble_path(r, n) for c, r in rolling.items()},
             **{f"test_{c}": ensemble_path(c, n) for c in tests},
             **{f"test_reference_{c}": ensemble_path(r, n) for c, (r, _) in tests.items()},
+            **smaller_ensembles(roles.values(), n, complete_only=True),
             "packings": summary_path(f"packings_N{n}.csv"), "code": table_code("claims")}
+
+
+def smaller_ensembles(conditions, n, complete_only=False):
+    """{smaller_{condition}_N{m}: ensemble} of each condition at its sizes m below N (only
+    those whose packings are all on disk, for a study in progress): the claims' section on
+    where the low-k excess sits across sizes."""
+    return {f"smaller_{c}_N{m}": ensemble_path(c, m) for c in dict.fromkeys(conditions)
+            for m in condition_sizes(c) if m < int(n) and (not complete_only or complete_at(c, m))}

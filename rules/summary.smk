@@ -55,6 +55,8 @@ else:
             switch=ensemble_path(role("switch"), LARGEST),
             structure_frictional=structure_path(role("frictional"), LARGEST),
             structure_frictionless=structure_path(role("frictionless"), LARGEST),
+            # the roles' conditions at the smaller sizes: where the low-k excess sits across N
+            **smaller_ensembles(ROLES.values(), LARGEST),
             packings=rules.packings_table.output[0],
             # the rolling-convention sensitivity: each such condition and the role condition it varies, at its N
             **{f"rolling_{c}": ensemble_path(c, n) for c, (_, n) in ROLLING_SENSITIVITY.items()},

@@ -18,9 +18,15 @@ structures = {name: inputs[f"structure_{name}"] for name in ("frictional", "fric
               if f"structure_{name}" in inputs}
 sensitivity = {c: (inputs[f"rolling_{c}"], inputs[f"rolling_reference_{c}"], reference)
                for c, reference in snakemake.params.rolling_sensitivity.items()}  # noqa: F821
+# a role's condition at the sizes below the largest: inputs smaller_{condition}_N{n}
+smaller = {}
+for key, path in inputs.items():
+    if key.startswith("smaller_"):
+        condition, n = key[len("smaller_"):].rsplit("_N", 1)
+        smaller.setdefault(condition, {})[int(n)] = path
 tests = {c: (inputs[f"test_{c}"], inputs[f"test_reference_{c}"], reference, choice)
          for c, (reference, choice) in snakemake.params.protocol_tests.items()}  # noqa: F821
 claims_markdown(ensembles, roles, snakemake.output[0], snakemake.params.confidence, structures,  # noqa: F821
                 tuple(snakemake.params.low_shells), snakemake.params.resamples,  # noqa: F821
-                inputs["packings"], sensitivity, tests, dict(snakemake.params.not_yet_run))  # noqa: F821
+                inputs["packings"], sensitivity, tests, dict(snakemake.params.not_yet_run), smaller)  # noqa: F821
 Path(snakemake.log[0]).write_text(f"wrote {snakemake.output[0]}\n")  # noqa: F821

@@ -274,3 +274,30 @@ def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
     assert [v.claim for v in partial] == [v.claim for v in full]
     for p, f in zip(partial, full, strict=True):
         assert p.verdict == NOT_YET or p == f
+
+
+def test_claims_say_where_the_low_k_excess_sits_across_sizes(tmp_path):
+    """claims_markdown with a smaller size beside the largest: the section gives each N's
+    lowest-shell excess, the largest N's shells below the smaller box's lowest k, and the
+    fixed-k comparison, with the numbers of analysis.low_k on the same ensembles."""
+    from analysis.low_k import fixed_k_comparison, lowest_shell_excess
+    from analysis.summary import claims_markdown, shell_rows
+    from test_ensemble import spectra
+
+    large = spectra(8, box=24.0, n_max=12, seed=7)
+    for ds in large:
+        ds.attrs["n_particles"] = 225
+    big = synthetic_ensemble(tmp_path / "big.nc", large, list(range(1, 9)), resamples=100)
+    small = synthetic_ensemble(tmp_path / "small.nc", spectra(8, seed=8), list(range(1, 9)), resamples=100)
+    out = tmp_path / "claims.md"
+    claims_markdown({"fA": tmp_path / "big.nc"}, {"frictional": "fA"}, out, 0.95, None, (1, 4), 100,
+                    smaller={"fA": {100: tmp_path / "small.nc"}})
+    text = out.read_text()
+    section = text[text.index("## Where the low-k excess sits"):].split("\n## ")[0]
+    rows = {line.split("|")[2].strip(): line for line in section.splitlines() if line.startswith("| fA |")}
+    assert set(rows) == {"100", "225", "225 against 100"}
+    assert lowest_shell_excess(shell_rows(small), 0.95, 100).text() in rows["100"]
+    assert lowest_shell_excess(shell_rows(big), 0.95, 100).text() in rows["225"]
+    assert "below k₀" in rows["225"] and "below k₀" not in rows["100"] and "shell 1 (k = " in rows["100"]
+    k0, bulk, box = fixed_k_comparison(shell_rows(big), shell_rows(small), 0.95, 100)
+    assert f"| {k0:.3g} | {bulk.text()} | {box.text()} |" in rows["225 against 100"]

@@ -17,6 +17,15 @@ from formats.structure import read_structure_file
 from formats.tables import read_csv, write_csv, write_text
 
 from .fits import paired_exponent_difference, paired_mean_difference
+from .low_k import (
+    MIN_TREND_SHELLS,
+    ShellRows,
+    excess_reading,
+    fixed_k_comparison,
+    lowest_shell_excess,
+    shells_below,
+    shells_below_ratio,
+)
 from .packing_checks import final_state, packing_problems
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
@@ -208,6 +217,68 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     return lines + extra
 
 
+def shell_rows(ds: xr.Dataset) -> ShellRows:
+    """The block C_ring per sample and shell over the ensemble's <P>^2, with the shells
+    of its nu window (analysis.low_k; window 0 where that window does not start at the
+    box's lowest shell, from which the excess is measured)."""
+    k = ds["shell_k"].values
+    lo, hi = ds.attrs["nu_block_window"]
+    inside = np.flatnonzero((k >= lo) & (k <= hi))
+    window = int(inside.size) if inside.size and inside[0] == 0 else 0
+    return ShellRows(k, ds["C_pressure_block_per_sample"].values / float(ds.attrs["pressure_mean"]) ** 2,
+                     window, int(ds.attrs["n_particles"]))
+
+
+def low_k_excess_lines(by_size: dict[str, dict[int, xr.Dataset]], confidence: float, resamples: int) -> list[str]:
+    """Markdown: where the low-k excess sits (analysis.low_k), for each condition
+    (``by_size``: condition -> {N: its ensemble}): per N, the lowest-shell excess over the
+    power law of the other shells of the nu window, and at the largest N the shells below
+    the smaller boxes' lowest k over the rest; then each smaller N against the largest at
+    the smaller box's lowest k."""
+    lines = ["", "## Where the low-k excess sits", "",
+             "C̊ here is the 11, 12, 21, 22 block (as ν_block) over ⟨P⟩², per shell. 'Shell 1 over the trend': the "
+             "box's lowest shell over the power law through shells 2–m of the ν window, extrapolated to shell 1 "
+             "(1 if one power law runs down to the box). The lowest shells over the rest of the ν window: shell 1, and "
+             "at the largest N the shells below the smaller boxes' lowest k (k₀). Then, at k₀ = a smaller box's lowest shell, the largest box's "
+             "C̊ (interpolated between its shells) over the smaller box's shell 1 (1 if the smaller box's excess is a "
+             "bulk feature at k₀) and over the smaller box's trend at k₀ (1 if that excess moves with the box). "
+             f"Intervals: {100 * confidence:.0f} % bootstrap over samples, the ensembles resampled independently.",
+             "", "| condition | N | shell 1: k, C̊/⟨P⟩² | shell 1 over the trend of shells 2–m | "
+             "lowest shells over the rest of the ν window |", "|---|---|---|---|---|"]
+    pairs = ["", "| condition | N against N | k₀ | largest box at k₀ over the smaller's shell 1 | "
+             "largest box at k₀ over the smaller's trend | reading |", "|---|---|---|---|---|---|"]
+    for condition, sizes in by_size.items():
+        rows = {}
+        for n, ds in sorted(sizes.items()):
+            r = shell_rows(ds)
+            if r.window >= MIN_TREND_SHELLS + 1 and r.rows.shape[0] >= 2:
+                rows[n] = r
+            else:
+                lines.append(f"| {condition} | {n} | — | not measured: the ν window holds {r.window} shells from "
+                             f"shell 1 (a trend needs {MIN_TREND_SHELLS + 1}) over {r.rows.shape[0]} samples | — |")
+        if not rows:
+            continue
+        largest = max(rows)
+        k0 = min((rows[n].shell_k[0] for n in rows if n != largest), default=None)
+        for n, r in rows.items():
+            excess = lowest_shell_excess(r, confidence, resamples)
+            m = shells_below(r, k0) if n == largest and k0 is not None else 1
+            ratio = shells_below_ratio(r, m, confidence, resamples)
+            low = (f"shell 1 (k = {r.shell_k[0]:.3g}" if m == 1 else
+                   f"shells 1–{m} (k = {r.shell_k[0]:.3g}–{r.shell_k[m - 1]:.3g}")
+            reach = f", below k₀ = {k0:.3g}" if n == largest and k0 is not None else ""
+            below = f"{low}{reach}) over {m + 1}–{r.window}: {ratio.text()}"
+            lines.append(f"| {condition} | {n} | {r.shell_k[0]:.3g}, {r.rows[:, 0].mean():.3g} | "
+                         f"{excess.text()} (m = {r.window}) | {below} |")
+        for n in rows:
+            if n == largest:
+                continue
+            k, bulk, box = fixed_k_comparison(rows[largest], rows[n], confidence, resamples)
+            pairs.append(f"| {condition} | {largest} against {n} | {k:.3g} | {bulk.text()} | {box.text()} | "
+                         f"{excess_reading(bulk, box)} |")
+    return lines + (pairs if len(pairs) > 3 else [])
+
+
 def structure_verdict(frictional: Path, frictionless: Path, shells: tuple[int, int], confidence: float,
                       resamples: int) -> Verdict | None:
     """The beyond-the-paper row (analysis.structure): seed-paired low-k S(k) of mu = 1
@@ -335,7 +406,8 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                     packings_csv: Path | None = None,
                     sensitivity: dict[str, tuple[Path, Path, str]] | None = None,
                     tests: dict[str, tuple[Path, Path, str, str]] | None = None,
-                    not_yet_run: dict[str, str] | None = None) -> None:
+                    not_yet_run: dict[str, str] | None = None,
+                    smaller: dict[str, dict[int, Path]] | None = None) -> None:
     """The paper's claims with verdicts (``analysis.verdicts``, rules in docs/verdicts.md),
     for the largest size of each role, then the numerical checks of Eq. (mech).
 
@@ -346,7 +418,9 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     largest N, that condition's at that N, its name); ``tests``: the tests of a protocol
     choice -> (their ensemble, the role condition's at that N, its name, the choice);
     ``not_yet_run``: the comparisons of this N whose packings are not all made yet -> what
-    each varies (listed as such, so that none vanishes without a trace)."""
+    each varies (listed as such, so that none vanishes without a trace); ``smaller``: a
+    role's condition -> {N: its ensemble} at the sizes below the largest, for where the
+    low-k excess sits across sizes (low_k_excess_lines)."""
     opened: dict[str, xr.Dataset] = {}
 
     def ensemble(path: Path) -> xr.Dataset:  # each file read once (a role's may also be a sensitivity reference)
@@ -397,6 +471,10 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         "|---|---|---|---|---|",
     ]
     lines += [f"| {v.claim} | {v.statistic} | {v.test} | **{v.verdict}** | {v.reason} |" for v in verdicts]
+    by_size = {condition: {int(ds.attrs["n_particles"]): ds,
+                           **{n: ensemble(path) for n, path in (smaller or {}).get(condition, {}).items()}}
+               for condition, ds in ((roles[r], by_role[r]) for r in by_role)}
+    lines += low_k_excess_lines(by_size, confidence, resamples)
     beyond = (structure_verdict(structures["frictional"], structures["frictionless"], low_shells, confidence,
                                 resamples) if structures and "frictionless" in structures else None)
     if beyond is not None:

@@ -1,6 +1,7 @@
 """The paper's figures 1-9, the protocol trace, the structure along the compression, the
-finite-size trends and the tests of the protocol's choices, one module each (``figN_*.py``, ...), drawn from packing, spectrum,
-ensemble, structure files and tables.  Every module has the same three parts:
+finite-size trends, the tests of the protocol's choices and the low-k spectra across sizes,
+one module each (``figN_*.py``, ...), drawn from packing, spectrum, ensemble, structure
+files and tables.  Every module has the same three parts:
 
     SIZE: tuple[float, float]                              # inches
     read(inputs: dict[str, Path], params: dict) -> dict    # files -> the data it plots
@@ -18,7 +19,7 @@ from pathlib import Path
 FIGURES = (
     "fig1_fields", "fig2_cartesian_matrix", "fig3_radial_matrix", "fig4_off_diagonal", "fig5_pressure_torque",
     "fig6_variance_frictional", "fig7_variance_frictionless", "fig8_force_chains", "fig9_switch_protocol",
-    "protocol_trace", "structure_compression", "finite_size", "protocol_tests",
+    "protocol_trace", "structure_compression", "finite_size", "protocol_tests", "low_k_sizes",
 )
 
 
