@@ -147,7 +147,7 @@ def test_leaves_nu_unchanged(contrast, verdict):
 
 
 def synthetic_ensemble(path, samples: list, order: list[int], factor_of_k=None, seed_offset: int = 0,
-                       resamples: int = 200) -> xr.Dataset:
+                       resamples: int = 200, nu_window: tuple[float, float] = (0.3, 3.5)) -> xr.Dataset:
     """The ensemble of the synthetic spectra ``samples`` taken in ``order`` (1-based), the
     spectrum at index i given the seed i + ``seed_offset``, every stress component times
     ``factor_of_k``(|k|) where given, written to ``path`` and read back as claims_markdown
@@ -167,7 +167,7 @@ def synthetic_ensemble(path, samples: list, order: list[int], factor_of_k=None, 
                 if {"kx", "ky"} <= set(ds[var].dims):
                     ds[var] = ds[var] * xr.DataArray(factor, dims=("kx", "ky"))
         chosen.append(ds)
-    ensemble_dataset(chosen, nu_window=(0.3, 3.5), eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
+    ensemble_dataset(chosen, nu_window=nu_window, eta_window=(1.0, 4.0), radii=RADII, confidence=0.95,
                      resamples=resamples).to_netcdf(path)
     return read_ensemble(path)
 
@@ -278,26 +278,30 @@ def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):
 
 def test_claims_say_where_the_low_k_excess_sits_across_sizes(tmp_path):
     """claims_markdown with a smaller size beside the largest: the section gives each N's
-    lowest-shell excess, the largest N's shells below the smaller box's lowest k, and the
-    fixed-k comparison, with the numbers of analysis.low_k on the same ensembles."""
-    from analysis.low_k import fixed_k_comparison, lowest_shell_excess
-    from analysis.summary import claims_markdown, shell_rows
+    shell 1 over its trend, the largest N's shells below the smaller box's lowest k, and
+    the comparison at that k, with the numbers of analysis.low_k on the same ensembles."""
+    from analysis.low_k import excess_reading, lowest_shells_excess, shell_rows, shells_below, size_comparison
+    from analysis.summary import claims_markdown
     from test_ensemble import spectra
 
-    large = spectra(8, box=24.0, n_max=12, seed=7)
+    large = spectra(8, box=48.0, n_max=24, seed=7)
     for ds in large:
-        ds.attrs["n_particles"] = 225
-    big = synthetic_ensemble(tmp_path / "big.nc", large, list(range(1, 9)), resamples=100)
-    small = synthetic_ensemble(tmp_path / "small.nc", spectra(8, seed=8), list(range(1, 9)), resamples=100)
+        ds.attrs["n_particles"] = 900
+    big = shell_rows(synthetic_ensemble(tmp_path / "big.nc", large, list(range(1, 9)), resamples=100,
+                                        nu_window=(0.1, 3.5)))
+    small = shell_rows(synthetic_ensemble(tmp_path / "small.nc", spectra(8, seed=8), list(range(1, 9)), resamples=100))
     out = tmp_path / "claims.md"
     claims_markdown({"fA": tmp_path / "big.nc"}, {"frictional": "fA"}, out, 0.95, None, (1, 4), 100,
                     smaller={"fA": {100: tmp_path / "small.nc"}})
     text = out.read_text()
     section = text[text.index("## Where the low-k excess sits"):].split("\n## ")[0]
     rows = {line.split("|")[2].strip(): line for line in section.splitlines() if line.startswith("| fA |")}
-    assert set(rows) == {"100", "225", "225 against 100"}
-    assert lowest_shell_excess(shell_rows(small), 0.95, 100).text() in rows["100"]
-    assert lowest_shell_excess(shell_rows(big), 0.95, 100).text() in rows["225"]
-    assert "below k₀" in rows["225"] and "below k₀" not in rows["100"] and "shell 1 (k = " in rows["100"]
-    k0, bulk, box = fixed_k_comparison(shell_rows(big), shell_rows(small), 0.95, 100)
-    assert f"| {k0:.3g} | {bulk.text()} | {box.text()} |" in rows["225 against 100"]
+    assert set(rows) == {"100", "900", "900 against 100"}
+    b = shells_below(big, small.shell_k[0])
+    assert b >= 2
+    assert lowest_shells_excess(small, 1, 0.95, 100).text() in rows["100"]
+    assert lowest_shells_excess(big, 1, 0.95, 100).text() in rows["900"]
+    assert f"over the trend of {b + 1}–{big.window}: {lowest_shells_excess(big, b, 0.95, 100).text()}" in rows["900"]
+    c = size_comparison(big, small, 0.95, 100)
+    assert (f"| {c.small_excess.text()} | {c.large_at_k0.text()} | {c.large_over_small.text()} | "
+            f"{excess_reading(c)} |") in rows["900 against 100"]

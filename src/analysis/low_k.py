@@ -3,20 +3,27 @@ or at a fixed wavenumber.
 
 The statistic is the 11, 12, 21, 22 block of C_ring (Eq. mech: four estimates of
 C_ring_11 in a balanced packing; the paper fits it, Sec. IV.B) per sample and shell,
-over the ensemble's <P>^2, so that sizes and pressures compare.  Three numbers, each
-with its expanded percentile bootstrap interval over samples (analysis.fits):
+over the ensemble's <P>^2 (held fixed in the bootstrap: the samples' pressures spread
+by ~2 %), so that sizes and pressures compare.  Every excess is measured against a power
+law fitted on other shells of the same box, so that a uniform C ~ k^-nu, whatever nu,
+gives 1 (a plain ratio of the lowest shell to the rest would exceed 1 for any nu > 0):
 
-* the lowest-shell excess: shell 1 over the power law fitted to shells 2..m of the nu
-  window, extrapolated to shell 1's k (1 for one power law down to the box; an excess
-  carried by the box's lowest mode alone makes it > 1 at every N);
-* the shells-below ratio: the mean over the shells below a wavenumber k0 over the mean of
-  the rest of the nu window (the paper's N = 16000 against the reach of smaller boxes:
-  shells 1-3, k ~ 0.06-0.18, below the N = 2048 lowest shell's k0 = 0.198);
-* the fixed-k comparison of a large box with a small one at k0 = the small box's shell 1:
-  the large box's value at k0 (log-log interpolation between its shells) over the small
-  box's shell 1 (1 if the small box's excess is a bulk feature at that k), and over the
-  small box's own power law of shells 2..m extrapolated to k0 (1 if the small box's
-  excess moves with its box, so that the large box at k0 sees only the bulk trend).
+* shell 1 over the trend: shell 1 over the power law through shells 2..m of the nu
+  window, extrapolated to shell 1's k;
+* the lowest shells over the trend: each of shells 1..b over the power law through
+  shells b+1..m at its own k, averaged; at the paper's N = 16000, b = 3: the shells whose
+  mean k (0.071-0.179) lies below N = 2048's shell-1 mean k, 0.198;
+* the fixed-k comparison of a large box with a smaller one at k0 = the smaller box's
+  shell-1 k: the smaller box's shell 1 over its trend (its excess, e), and the large
+  box's C at k0 (log-log interpolation between the two shells around k0, neither of them
+  its shell 1) over its own power law fitted on the k band of the smaller box's shells
+  2..m (X).  An excess that stays at k0 gives X = e > 1; one that moves with the box gives
+  X = 1 < e.  Each box is measured against its own trend, so amplitudes that differ
+  between sizes (a pressure, a packing fraction) cancel.
+
+Each number has its expanded percentile bootstrap interval over samples (analysis.fits),
+two ensembles resampled independently.  Shell-mean k stands for the shell (the shell
+average of a steep C lies a few per cent above C at the mean k), alike at every size.
 """
 
 from __future__ import annotations
@@ -25,14 +32,18 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import xarray as xr
 
 from analysis.fits import percentile_interval
+
+MIN_TREND_SHELLS = 2  # a power law through fewer shells is a line through one point
 
 
 @dataclass(frozen=True)
 class ShellRows:
     """One ensemble's block C_ring per sample and shell over <P>^2 [length^2], the
-    shell-mean k [1/length] and the number of shells of its nu window (shells 1..window)."""
+    shell-mean k [1/length] and the number of shells of its nu window counted from shell 1
+    (0 where that window does not start at shell 1)."""
     shell_k: np.ndarray  # (shells,)
     rows: np.ndarray  # (samples, shells)
     window: int
@@ -41,46 +52,79 @@ class ShellRows:
 
 @dataclass(frozen=True)
 class Ratio:
-    value: float  # on all samples
-    low: float  # the ends of the confidence interval
+    """A ratio [1] on all samples, the ends of its confidence interval, and how many
+    bootstrap draws were undefined (a non-positive mean where a log is taken), left out."""
+    value: float
+    low: float
     high: float
+    undefined: int = 0
 
     def text(self) -> str:
-        return f"{self.value:.2f} [{self.low:.2f}, {self.high:.2f}]"
+        dropped = f" ({self.undefined} draws undefined)" if self.undefined else ""
+        return f"{self.value:.2f} [{self.low:.2f}, {self.high:.2f}]{dropped}"
 
     def holds(self, x: float) -> bool:
         return bool(self.low <= x <= self.high)
 
 
-MIN_TREND_SHELLS = 2  # the power law of shells 2..m needs two of them at least
+def shell_rows(ds: xr.Dataset) -> ShellRows:
+    """The block C_ring per sample and shell of an ensemble (formats.ensemble) over its
+    <P>^2, with the shells of its nu window."""
+    k = ds["shell_k"].values
+    lo, hi = ds.attrs["nu_block_window"]
+    inside = np.flatnonzero((k >= lo) & (k <= hi))
+    window = int(inside.size) if inside.size and inside[0] == 0 else 0
+    return ShellRows(k, ds["C_pressure_block_per_sample"].values / float(ds.attrs["pressure_mean"]) ** 2,
+                     window, int(ds.attrs["n_particles"]))
+
+
+def unmeasurable(rows: ShellRows) -> str | None:
+    """Why the excess of ``rows`` cannot be measured (None if it can): a trend needs
+    MIN_TREND_SHELLS shells of the nu window beside shell 1, a bootstrap 2 samples."""
+    if rows.window < MIN_TREND_SHELLS + 1:
+        return (f"the ν window holds {rows.window} shells from shell 1; shell 1 and a trend need "
+                f"{MIN_TREND_SHELLS + 1}")
+    if rows.rows.shape[0] < 2:
+        return f"{rows.rows.shape[0]} sample; a bootstrap needs 2"
+    return None
 
 
 def _checked(rows: ShellRows) -> ShellRows:
-    if rows.window < MIN_TREND_SHELLS + 1:
-        raise ValueError(f"N = {rows.n_particles}: the nu window holds {rows.window} shells from shell 1; a power "
-                         f"law through shells 2..m needs m >= {MIN_TREND_SHELLS + 1}")
-    if rows.rows.shape[0] < 2:
-        raise ValueError(f"N = {rows.n_particles}: {rows.rows.shape[0]} sample; a bootstrap needs at least 2")
+    problem = unmeasurable(rows)
+    if problem:
+        raise ValueError(f"N = {rows.n_particles}: {problem}")
     return rows
 
 
-def power_law_at(shell_k: np.ndarray, mean: np.ndarray, shells: slice, k0: float) -> float:
-    """The least-squares power law through (log k, log mean) of ``shells`` (0-based slice),
-    evaluated at k0; NaN if a value is not positive."""
+def power_law(shell_k: np.ndarray, mean: np.ndarray, shells: slice) -> Callable[[np.ndarray], np.ndarray] | None:
+    """The least-squares power law through (log k, log mean) of ``shells`` (a 0-based
+    slice), as a function of k; None if a value there is not positive."""
     y = mean[shells]
     if np.any(y <= 0):
-        return float("nan")
+        return None
     slope, intercept = np.polyfit(np.log(shell_k[shells]), np.log(y), 1)
-    return float(np.exp(intercept + slope * np.log(k0)))
+    return lambda k: np.exp(intercept + slope * np.log(k))
+
+
+def over_trend(shell_k: np.ndarray, mean: np.ndarray, test: slice, trend: slice) -> float:
+    """The mean over the shells ``test`` of mean / (the power law of the shells ``trend``)
+    at each one's k [1]; NaN where the trend is undefined."""
+    law = power_law(shell_k, mean, trend)
+    if law is None:
+        return float("nan")
+    return float(np.mean(mean[test] / law(shell_k[test])))
 
 
 def interpolated_at(shell_k: np.ndarray, mean: np.ndarray, k0: float) -> float:
-    """The mean at k0, linear in (log k, log mean) between the two shells around it."""
+    """The mean at k0, linear in (log k, log mean) between the two shells around it; NaN
+    if either is not positive."""
     if not shell_k[0] <= k0 <= shell_k[-1]:
         raise ValueError(f"k0 = {k0:.4g} lies outside the shells' k = {shell_k[0]:.4g}..{shell_k[-1]:.4g}")
-    if np.any(mean <= 0):
+    right = int(np.searchsorted(shell_k, k0))
+    pair = slice(max(right - 1, 0), right + 1)
+    if np.any(mean[pair] <= 0):
         return float("nan")
-    return float(np.exp(np.interp(np.log(k0), np.log(shell_k), np.log(mean))))
+    return float(np.exp(np.interp(np.log(k0), np.log(shell_k[pair]), np.log(mean[pair]))))
 
 
 def _bootstrap(samples: list[np.ndarray], statistic: Callable[..., float], confidence: float,
@@ -93,17 +137,20 @@ def _bootstrap(samples: list[np.ndarray], statistic: Callable[..., float], confi
     draws = np.array([statistic(*(rows[rng.integers(0, len(rows), len(rows))].mean(axis=0) for rows in samples))
                       for _ in range(resamples)])
     interval = percentile_interval(draws, confidence, min(len(rows) for rows in samples))
-    if interval is None:
-        raise ValueError("no bootstrap draw gave a positive mean to fit")
-    return Ratio(value, *interval)
+    if interval is None or not np.isfinite(value):
+        raise ValueError("the statistic is undefined on the samples (a non-positive shell mean)")
+    return Ratio(float(value), *interval, undefined=int(np.isnan(draws).sum()))
 
 
-def lowest_shell_excess(shells: ShellRows, confidence: float, resamples: int) -> Ratio:
-    """Shell 1 over the power law of shells 2..window extrapolated to shell 1's k [1]."""
+def lowest_shells_excess(shells: ShellRows, below: int, confidence: float, resamples: int) -> Ratio:
+    """Shells 1..below, each over the power law of shells below+1..window at its k,
+    averaged [1]: 1 for any power law down to the box."""
     s = _checked(shells)
-    trend = slice(1, s.window)
-    return _bootstrap([s.rows], lambda m: m[0] / power_law_at(s.shell_k, m, trend, s.shell_k[0]),
-                      confidence, resamples)
+    if not 1 <= below <= s.window - MIN_TREND_SHELLS:
+        raise ValueError(f"N = {s.n_particles}: {below} lowest shells leave fewer than {MIN_TREND_SHELLS} of the "
+                         f"{s.window} of the nu window for the trend")
+    test, trend = slice(0, below), slice(below, s.window)
+    return _bootstrap([s.rows], lambda m: over_trend(s.shell_k, m, test, trend), confidence, resamples)
 
 
 def shells_below(shells: ShellRows, k0: float) -> int:
@@ -111,42 +158,73 @@ def shells_below(shells: ShellRows, k0: float) -> int:
     return max(1, int(np.sum(shells.shell_k[:shells.window] < k0)))
 
 
-def shells_below_ratio(shells: ShellRows, below: int, confidence: float, resamples: int) -> Ratio:
-    """The mean over shells 1..below over the mean over shells below+1..window [1]."""
-    s = _checked(shells)
-    if not 1 <= below < s.window:
-        raise ValueError(f"N = {s.n_particles}: {below} shells below k0 leave none of the {s.window} of the nu "
-                         "window to compare with")
-    return _bootstrap([s.rows], lambda m: m[:below].mean() / m[below:s.window].mean(), confidence, resamples)
+@dataclass(frozen=True)
+class SizeComparison:
+    """A large box against a smaller one at k0, the smaller box's shell-1 k [1/length]:
+    the smaller box's excess (shell 1 over its trend), the large box's C at k0 over its
+    own trend on the same k band, and their ratio."""
+    k0: float
+    band: tuple[float, float]  # [1/length]: the smaller box's shells 2..m
+    small_excess: Ratio
+    large_at_k0: Ratio
+    large_over_small: Ratio
 
 
-def fixed_k_comparison(large: ShellRows, small: ShellRows, confidence: float,
-                       resamples: int) -> tuple[float, Ratio, Ratio]:
-    """(k0, the large box at k0 over the small box's shell 1, the large box at k0 over
-    the small box's power law of shells 2..window at k0), k0 = the small box's shell-1 k."""
-    a, b = _checked(large), _checked(small)
-    k0 = float(b.shell_k[0])
-    trend = slice(1, b.window)
+def compared_at(large: ShellRows, small: ShellRows) -> str | None:
+    """Why ``large`` cannot be compared with ``small`` at the smaller box's shell-1 k (None
+    if it can): k0 must lie between two shells of the large box above its shell 1 (the
+    shell whose own excess is in question), and its trend band must hold 2 of its shells."""
+    problem = unmeasurable(large) or unmeasurable(small)
+    if problem:
+        return problem
+    k0 = small.shell_k[0]
+    if k0 < large.shell_k[1]:
+        return (f"k₀ = {k0:.3g} lies below the larger box's shell 2 (k = {large.shell_k[1]:.3g}): its value there "
+                "would lean on its own shell 1")
+    band = (small.shell_k[1], small.shell_k[small.window - 1])
+    if np.sum((large.shell_k >= band[0]) & (large.shell_k <= band[1])) < MIN_TREND_SHELLS:
+        return "the larger box has fewer than 2 shells in the smaller box's trend band"
+    return None
 
-    def over_shell_one(m_large, m_small):
-        return interpolated_at(a.shell_k, m_large, k0) / m_small[0]
 
-    def over_trend(m_large, m_small):
-        return interpolated_at(a.shell_k, m_large, k0) / power_law_at(b.shell_k, m_small, trend, k0)
+def size_comparison(large: ShellRows, small: ShellRows, confidence: float, resamples: int) -> SizeComparison:
+    """The large box against the smaller one at k0 (SizeComparison; compared_at must allow it)."""
+    problem = compared_at(large, small)
+    if problem:
+        raise ValueError(f"N = {large.n_particles} against {small.n_particles}: {problem}")
+    k0 = float(small.shell_k[0])
+    band = (float(small.shell_k[1]), float(small.shell_k[small.window - 1]))
+    inside = np.flatnonzero((large.shell_k >= band[0]) & (large.shell_k <= band[1]))
+    large_trend = slice(int(inside[0]), int(inside[-1]) + 1)
+    small_test, small_trend = slice(0, 1), slice(1, small.window)
 
-    return (k0, _bootstrap([a.rows, b.rows], over_shell_one, confidence, resamples),
-            _bootstrap([a.rows, b.rows], over_trend, confidence, resamples))
+    def at_k0(m_large: np.ndarray) -> float:
+        law = power_law(large.shell_k, m_large, large_trend)
+        return float("nan") if law is None else interpolated_at(large.shell_k, m_large, k0) / float(law(k0))
+
+    def excess(m_small: np.ndarray) -> float:
+        return over_trend(small.shell_k, m_small, small_test, small_trend)
+
+    return SizeComparison(
+        k0, band,
+        small_excess=_bootstrap([small.rows], excess, confidence, resamples),
+        large_at_k0=_bootstrap([large.rows], at_k0, confidence, resamples),
+        large_over_small=_bootstrap([large.rows, small.rows], lambda a, b: at_k0(a) / excess(b), confidence,
+                                    resamples))
 
 
-def excess_reading(over_shell_one: Ratio, over_trend: Ratio) -> str:
-    """Which reading of a small box's lowest-shell excess the fixed-k comparison allows:
-    at a fixed k (the large box at k₀ matches the small box's shell 1, not its trend), with
-    the box (the reverse), or neither told apart."""
-    bulk, box = over_shell_one.holds(1.0), over_trend.holds(1.0)
-    if bulk and not box:
-        return "stays at k₀: a bulk feature at that k (the small box's trend is excluded)"
-    if box and not bulk:
-        return "moves with the box: at k₀ the large box follows the small box's trend, not its shell 1"
-    if bulk and box:
-        return "cannot tell: the small box's shell 1 and its trend agree within the errors at k₀"
-    return "neither: the large box at k₀ matches neither the small box's shell 1 nor its trend"
+def excess_reading(c: SizeComparison) -> str:
+    """Which reading of the smaller box's lowest-shell excess the comparison allows: none
+    where that excess is within its errors; 'stays at k0' where the large box has an excess
+    at k0 (X excludes 1) as large as the smaller box's (X / e holds 1); 'moves with the box'
+    for the reverse; 'cannot tell' where both readings fit; 'neither' where neither does."""
+    if c.small_excess.holds(1.0):
+        return "no reading: the smaller box's shell 1 is within the errors of its trend, so there is no excess to follow"
+    at_k0, same = not c.large_at_k0.holds(1.0), c.large_over_small.holds(1.0)
+    if at_k0 and same:
+        return "stays at k₀: the larger box has the smaller box's excess at k₀"
+    if not at_k0 and not same:
+        return "moves with the box: the larger box follows its trend at k₀, below the smaller box's excess"
+    if not at_k0 and same:
+        return "cannot tell: at k₀ the larger box is consistent both with its trend and with the smaller box's excess"
+    return "neither: the larger box has an excess at k₀ of another size than the smaller box's"

@@ -19,12 +19,13 @@ from formats.tables import read_csv, write_csv, write_text
 from .fits import paired_exponent_difference, paired_mean_difference
 from .low_k import (
     MIN_TREND_SHELLS,
-    ShellRows,
+    compared_at,
     excess_reading,
-    fixed_k_comparison,
-    lowest_shell_excess,
+    lowest_shells_excess,
+    shell_rows,
     shells_below,
-    shells_below_ratio,
+    size_comparison,
+    unmeasurable,
 )
 from .packing_checks import final_state, packing_problems
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
@@ -217,65 +218,56 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     return lines + extra
 
 
-def shell_rows(ds: xr.Dataset) -> ShellRows:
-    """The block C_ring per sample and shell over the ensemble's <P>^2, with the shells
-    of its nu window (analysis.low_k; window 0 where that window does not start at the
-    box's lowest shell, from which the excess is measured)."""
-    k = ds["shell_k"].values
-    lo, hi = ds.attrs["nu_block_window"]
-    inside = np.flatnonzero((k >= lo) & (k <= hi))
-    window = int(inside.size) if inside.size and inside[0] == 0 else 0
-    return ShellRows(k, ds["C_pressure_block_per_sample"].values / float(ds.attrs["pressure_mean"]) ** 2,
-                     window, int(ds.attrs["n_particles"]))
-
-
 def low_k_excess_lines(by_size: dict[str, dict[int, xr.Dataset]], confidence: float, resamples: int) -> list[str]:
     """Markdown: where the low-k excess sits (analysis.low_k), for each condition
-    (``by_size``: condition -> {N: its ensemble}): per N, the lowest-shell excess over the
-    power law of the other shells of the nu window, and at the largest N the shells below
-    the smaller boxes' lowest k over the rest; then each smaller N against the largest at
-    the smaller box's lowest k."""
+    (``by_size``: condition -> {N: its ensemble}): per N, shell 1 over the trend of the
+    other shells of the nu window, and at the largest N the shells below the smaller
+    boxes' lowest k over the trend of the rest; then the largest N against each smaller
+    one at the smaller box's lowest k."""
+    pct = f"{100 * confidence:.0f} %"
     lines = ["", "## Where the low-k excess sits", "",
-             "C̊ here is the 11, 12, 21, 22 block (as ν_block) over ⟨P⟩², per shell. 'Shell 1 over the trend': the "
-             "box's lowest shell over the power law through shells 2–m of the ν window, extrapolated to shell 1 "
-             "(1 if one power law runs down to the box). The lowest shells over the rest of the ν window: shell 1, and "
-             "at the largest N the shells below the smaller boxes' lowest k (k₀). Then, at k₀ = a smaller box's lowest shell, the largest box's "
-             "C̊ (interpolated between its shells) over the smaller box's shell 1 (1 if the smaller box's excess is a "
-             "bulk feature at k₀) and over the smaller box's trend at k₀ (1 if that excess moves with the box). "
-             f"Intervals: {100 * confidence:.0f} % bootstrap over samples, the ensembles resampled independently.",
+             "C̊ here is the 11, 12, 21, 22 block (as ν_block) over ⟨P⟩², per shell, each excess measured against "
+             "a power law fitted on other shells of the same box (1 for any power law, whatever its ν). 'Shell 1 over "
+             "the trend': shell 1 over the power law of shells 2–m of the ν window, extrapolated. At the largest N, "
+             "the shells below k₀ (the smaller boxes' lowest shell-mean k), each over the power law of the rest of "
+             "the ν window at its k, averaged. Then, against each smaller box at k₀ = its shell-1 k: its excess e "
+             "(its shell 1 over its trend) and the largest box's C̊ at k₀ (interpolated between its shells) over its "
+             "own power law on the smaller box's trend band, X. An excess that stays at k₀ gives X = e > 1, one "
+             "that moves with the box X = 1 < e; no reading where e is within its errors. "
+             f"Intervals: {pct} bootstrap over samples, the ensembles resampled independently (docs/verdicts.md).",
              "", "| condition | N | shell 1: k, C̊/⟨P⟩² | shell 1 over the trend of shells 2–m | "
-             "lowest shells over the rest of the ν window |", "|---|---|---|---|---|"]
-    pairs = ["", "| condition | N against N | k₀ | largest box at k₀ over the smaller's shell 1 | "
-             "largest box at k₀ over the smaller's trend | reading |", "|---|---|---|---|---|---|"]
+             "shells below k₀ over the trend of the rest |", "|---|---|---|---|---|"]
+    pairs = ["", "| condition | N against N | k₀ (trend band) | smaller box: shell 1 over its trend, e | "
+             "largest box at k₀ over its trend, X | X / e | reading |", "|---|---|---|---|---|---|---|"]
     for condition, sizes in by_size.items():
-        rows = {}
-        for n, ds in sorted(sizes.items()):
-            r = shell_rows(ds)
-            if r.window >= MIN_TREND_SHELLS + 1 and r.rows.shape[0] >= 2:
-                rows[n] = r
-            else:
-                lines.append(f"| {condition} | {n} | — | not measured: the ν window holds {r.window} shells from "
-                             f"shell 1 (a trend needs {MIN_TREND_SHELLS + 1}) over {r.rows.shape[0]} samples | — |")
-        if not rows:
-            continue
+        rows = {n: shell_rows(ds) for n, ds in sorted(sizes.items())}
         largest = max(rows)
-        k0 = min((rows[n].shell_k[0] for n in rows if n != largest), default=None)
+        k0 = min((r.shell_k[0] for n, r in rows.items() if n != largest and not unmeasurable(r)), default=None)
         for n, r in rows.items():
-            excess = lowest_shell_excess(r, confidence, resamples)
-            m = shells_below(r, k0) if n == largest and k0 is not None else 1
-            ratio = shells_below_ratio(r, m, confidence, resamples)
-            low = (f"shell 1 (k = {r.shell_k[0]:.3g}" if m == 1 else
-                   f"shells 1–{m} (k = {r.shell_k[0]:.3g}–{r.shell_k[m - 1]:.3g}")
-            reach = f", below k₀ = {k0:.3g}" if n == largest and k0 is not None else ""
-            below = f"{low}{reach}) over {m + 1}–{r.window}: {ratio.text()}"
+            problem = unmeasurable(r)
+            if problem:
+                lines.append(f"| {condition} | {n} | — | not measured: {problem} | — |")
+                continue
+            first = lowest_shells_excess(r, 1, confidence, resamples)
+            below = "—"
+            if n == largest and k0 is not None:
+                b = min(shells_below(r, k0), r.window - MIN_TREND_SHELLS)
+                below = (f"shell 1 alone lies below k₀ = {k0:.3g}" if b == 1 else
+                         f"shells 1–{b} (k = {r.shell_k[0]:.3g}–{r.shell_k[b - 1]:.3g}, below k₀ = {k0:.3g}) over "
+                         f"the trend of {b + 1}–{r.window}: {lowest_shells_excess(r, b, confidence, resamples).text()}")
             lines.append(f"| {condition} | {n} | {r.shell_k[0]:.3g}, {r.rows[:, 0].mean():.3g} | "
-                         f"{excess.text()} (m = {r.window}) | {below} |")
-        for n in rows:
+                         f"{first.text()} (m = {r.window}) | {below} |")
+        for n, small in rows.items():
             if n == largest:
                 continue
-            k, bulk, box = fixed_k_comparison(rows[largest], rows[n], confidence, resamples)
-            pairs.append(f"| {condition} | {largest} against {n} | {k:.3g} | {bulk.text()} | {box.text()} | "
-                         f"{excess_reading(bulk, box)} |")
+            problem = compared_at(rows[largest], small)
+            if problem:
+                pairs.append(f"| {condition} | {largest} against {n} | — | — | — | — | not compared: {problem} |")
+                continue
+            c = size_comparison(rows[largest], small, confidence, resamples)
+            pairs.append(f"| {condition} | {largest} against {n} | {c.k0:.3g} ({c.band[0]:.3g}–{c.band[1]:.3g}) | "
+                         f"{c.small_excess.text()} | {c.large_at_k0.text()} | {c.large_over_small.text()} | "
+                         f"{excess_reading(c)} |")
     return lines + (pairs if len(pairs) > 3 else [])
 
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from formats.ensemble import read_ensemble
 
+from ..low_k import shell_rows
 from .common import condition_label, log_axes
 
 SIZE = (11, 7.5)
@@ -25,7 +26,7 @@ def read(inputs: dict[str, Path], params: dict) -> dict:
     for name, path in inputs.items():
         condition, n = name.rsplit("_N", 1)
         ds = read_ensemble(path)
-        rows = ds["C_pressure_block_per_sample"].values / float(ds.attrs["pressure_mean"]) ** 2
+        rows = shell_rows(ds).rows
         by_condition.setdefault(condition, {})[int(n)] = {
             "k": ds["shell_k"].values, "mean": rows.mean(axis=0),
             "error": rows.std(axis=0, ddof=1) / np.sqrt(rows.shape[0]), "samples": rows.shape[0],
