@@ -9,14 +9,17 @@ import pytest
 from analysis.correlations import shell_index
 from analysis.fits import expanded_tail
 from analysis.low_k import (
+    UNDEFINED_TOLERANCE,
     ShellRows,
     _bootstrap,
+    band_shells,
     compared_at,
     excess_reading,
     interpolated_at,
     lowest_shells_excess,
     over_trend,
     power_law,
+    shell_over_band_trend,
     shells_below,
     size_comparison,
 )
@@ -176,6 +179,48 @@ def test_the_other_readings():
     assert c.large_at_k0.holds(1.0) and c.large_at_k0.holds(c.small_excess.value) and reading.startswith("cannot tell")
     other = rows_of(steeper_below(0.3, 3.0), L16000, samples=8, seed=9)  # X ~ 3.5 at k0 against e = 1.18
     assert comparison(other, small)[1].startswith("neither")
+
+
+def test_a_deficit_of_the_smaller_box_gives_no_reading():
+    """N = 2048's shell 1 significantly below its trend (x 0.7): nothing to follow, whatever
+    the larger box does at k0."""
+    small = rows_of(power(0.2), L2048, samples=40, seed=15, shell_one=0.7)
+    for large in (rows_of(power(0.2), L16000, samples=8, seed=16),
+                  rows_of(power(0.2), L16000, samples=8, seed=17, shell_one=0.5)):
+        c, reading = comparison(large, small)
+        assert c.small_excess.high < 1 and reading.startswith("no reading")
+
+
+def test_each_shell_over_the_trend_of_a_band():
+    """N = 16000's shells 1-3 each over the power law of its shells on N = 2048's trend band,
+    against a fit written out here (shells outside the band 100x off, except the one tested)."""
+    rng = np.random.default_rng(18)
+    kl, ks = shell_k(L16000), shell_k(L2048)
+    band = (ks[1], ks[5])
+    inside = (kl >= band[0]) & (kl <= band[1])
+    y = rng.uniform(0.5, 2.0, kl.size)
+    y[~inside] *= 100
+    rows = ShellRows(kl, np.tile(y, (3, 1)), 16, 16000)
+    assert band_shells(rows, band) == slice(int(np.flatnonzero(inside)[0]), int(np.flatnonzero(inside)[-1]) + 1)
+    slope, intercept = np.polyfit(np.log(kl[inside]), np.log(y[inside]), 1)
+    for shell in (1, 2, 3):
+        expected = y[shell - 1] / np.exp(intercept + slope * np.log(kl[shell - 1]))
+        assert shell_over_band_trend(rows, shell, band, 0.95, 10).value == pytest.approx(expected, rel=1e-12)
+    with pytest.raises(ValueError, match="lies in the trend band"):
+        shell_over_band_trend(rows, int(np.flatnonzero(inside)[0]) + 1, band, 0.95, 10)
+    with pytest.raises(ValueError, match="a trend on a band needs 3"):
+        band_shells(rows, (kl[3] * 1.001, kl[5]))
+
+
+def test_undefined_draws_are_counted_and_flagged():
+    """A trend shell whose mean turns negative in the draws that repeat one negative sample:
+    those draws are left out, counted, and past UNDEFINED_TOLERANCE the interval is flagged."""
+    rows = rows_of(power(0.0), L2048, samples=6, seed=19)
+    rows.rows[-1, 1] = -3.0  # shell 2: mean (5 x 0.6 - 3) / 6 > 0 only just
+    r = lowest_shells_excess(rows, 1, 0.95, 400)
+    assert 0 < r.undefined < 400 and r.resamples == 400
+    assert r.undefined > UNDEFINED_TOLERANCE * 400 and r.unreliable()
+    assert f"unreliable: {r.undefined} of 400 draws undefined" in r.text()
 
 
 def test_both_ensembles_are_resampled_and_the_smaller_sets_the_tails():

@@ -280,7 +280,14 @@ def test_claims_say_where_the_low_k_excess_sits_across_sizes(tmp_path):
     """claims_markdown with a smaller size beside the largest: the section gives each N's
     shell 1 over its trend, the largest N's shells below the smaller box's lowest k, and
     the comparison at that k, with the numbers of analysis.low_k on the same ensembles."""
-    from analysis.low_k import excess_reading, lowest_shells_excess, shell_rows, shells_below, size_comparison
+    from analysis.low_k import (
+        excess_reading,
+        lowest_shells_excess,
+        shell_over_band_trend,
+        shell_rows,
+        shells_below,
+        size_comparison,
+    )
     from analysis.summary import claims_markdown
     from test_ensemble import spectra
 
@@ -301,6 +308,10 @@ def test_claims_say_where_the_low_k_excess_sits_across_sizes(tmp_path):
     assert b >= 2
     assert lowest_shells_excess(small, 1, 0.95, 100).text() in rows["100"]
     assert lowest_shells_excess(big, 1, 0.95, 100).text() in rows["900"]
+    band = (float(small.shell_k[1]), float(small.shell_k[small.window - 1]))
+    for i in range(1, b + 1):
+        assert f"shell {i} (k = {big.shell_k[i - 1]:.3g}) {shell_over_band_trend(big, i, band, 0.95, 100).text()}" \
+            in rows["900"]
     assert f"over the trend of {b + 1}–{big.window}: {lowest_shells_excess(big, b, 0.95, 100).text()}" in rows["900"]
     c = size_comparison(big, small, 0.95, 100)
     assert (f"| {c.small_excess.text()} | {c.large_at_k0.text()} | {c.large_over_small.text()} | "

@@ -4,15 +4,17 @@ or at a fixed wavenumber.
 The statistic is the 11, 12, 21, 22 block of C_ring (Eq. mech: four estimates of
 C_ring_11 in a balanced packing; the paper fits it, Sec. IV.B) per sample and shell,
 over the ensemble's <P>^2 (held fixed in the bootstrap: the samples' pressures spread
-by ~2 %), so that sizes and pressures compare.  Every excess is measured against a power
+by ~2 %; it cancels from every ratio below and sets the scale of C alone).  Every excess is measured against a power
 law fitted on other shells of the same box, so that a uniform C ~ k^-nu, whatever nu,
 gives 1 (a plain ratio of the lowest shell to the rest would exceed 1 for any nu > 0):
 
 * shell 1 over the trend: shell 1 over the power law through shells 2..m of the nu
   window, extrapolated to shell 1's k;
-* the lowest shells over the trend: each of shells 1..b over the power law through
-  shells b+1..m at its own k, averaged; at the paper's N = 16000, b = 3: the shells whose
-  mean k (0.071-0.179) lies below N = 2048's shell-1 mean k, 0.198;
+* the shells below k0 (the largest box): shells 1..b, whose mean k lies below a smaller
+  box's shell-1 k, each over the power law on that smaller box's trend band (like for
+  like with its excess), and together over the power law of shells b+1..m at their k,
+  averaged; at the paper's N = 16000, b = 3: shells 1-3 (k = 0.071-0.179) below N = 2048's
+  0.198, against k = 0.353-0.998;
 * the fixed-k comparison of a large box with a smaller one at k0 = the smaller box's
   shell-1 k: the smaller box's shell 1 over its trend (its excess, e), and the large
   box's C at k0 (log-log interpolation between the two shells around k0, neither of them
@@ -37,6 +39,8 @@ import xarray as xr
 from analysis.fits import percentile_interval
 
 MIN_TREND_SHELLS = 2  # a power law through fewer shells is a line through one point
+MIN_BAND_SHELLS = 3  # a trend on another box's band, extrapolated further, through 3 shells at least
+UNDEFINED_TOLERANCE = 0.01  # the share of undefined bootstrap draws beyond which an interval is flagged
 
 
 @dataclass(frozen=True)
@@ -59,8 +63,18 @@ class Ratio:
     high: float
     undefined: int = 0
 
+    resamples: int = 0
+
+    def unreliable(self) -> bool:
+        """More than UNDEFINED_TOLERANCE of the draws undefined: the interval, conditioned
+        on the draws left, leans towards larger values."""
+        return self.undefined > UNDEFINED_TOLERANCE * self.resamples
+
     def text(self) -> str:
-        dropped = f" ({self.undefined} draws undefined)" if self.undefined else ""
+        dropped = ""
+        if self.undefined:
+            dropped = (f" (unreliable: {self.undefined} of {self.resamples} draws undefined)" if self.unreliable()
+                       else f" ({self.undefined} draws undefined)")
         return f"{self.value:.2f} [{self.low:.2f}, {self.high:.2f}]{dropped}"
 
     def holds(self, x: float) -> bool:
@@ -139,7 +153,7 @@ def _bootstrap(samples: list[np.ndarray], statistic: Callable[..., float], confi
     interval = percentile_interval(draws, confidence, min(len(rows) for rows in samples))
     if interval is None or not np.isfinite(value):
         raise ValueError("the statistic is undefined on the samples (a non-positive shell mean)")
-    return Ratio(float(value), *interval, undefined=int(np.isnan(draws).sum()))
+    return Ratio(float(value), *interval, undefined=int(np.isnan(draws).sum()), resamples=resamples)
 
 
 def lowest_shells_excess(shells: ShellRows, below: int, confidence: float, resamples: int) -> Ratio:
@@ -150,6 +164,29 @@ def lowest_shells_excess(shells: ShellRows, below: int, confidence: float, resam
         raise ValueError(f"N = {s.n_particles}: {below} lowest shells leave fewer than {MIN_TREND_SHELLS} of the "
                          f"{s.window} of the nu window for the trend")
     test, trend = slice(0, below), slice(below, s.window)
+    return _bootstrap([s.rows], lambda m: over_trend(s.shell_k, m, test, trend), confidence, resamples)
+
+
+def band_shells(shells: ShellRows, band: tuple[float, float]) -> slice:
+    """The shells whose mean k lies in ``band`` [1/length], as a slice (MIN_BAND_SHELLS
+    at least)."""
+    inside = np.flatnonzero((shells.shell_k >= band[0]) & (shells.shell_k <= band[1]))
+    if inside.size < MIN_BAND_SHELLS:
+        raise ValueError(f"N = {shells.n_particles}: {inside.size} shells in k = {band[0]:.3g}-{band[1]:.3g}; "
+                         f"a trend on a band needs {MIN_BAND_SHELLS}")
+    return slice(int(inside[0]), int(inside[-1]) + 1)
+
+
+def shell_over_band_trend(shells: ShellRows, shell: int, band: tuple[float, float], confidence: float,
+                          resamples: int) -> Ratio:
+    """Shell ``shell`` (1-based) over the power law of the shells in the k band ``band``
+    [1/length], at its k [1]: at the largest N, each shell below a smaller box's lowest k
+    against the trend on that box's own trend band, like for like with its excess."""
+    s = _checked(shells)
+    trend = band_shells(s, band)
+    if shell - 1 >= trend.start:
+        raise ValueError(f"N = {s.n_particles}: shell {shell} lies in the trend band")
+    test = slice(shell - 1, shell)
     return _bootstrap([s.rows], lambda m: over_trend(s.shell_k, m, test, trend), confidence, resamples)
 
 
@@ -174,16 +211,17 @@ def compared_at(large: ShellRows, small: ShellRows) -> str | None:
     """Why ``large`` cannot be compared with ``small`` at the smaller box's shell-1 k (None
     if it can): k0 must lie between two shells of the large box above its shell 1 (the
     shell whose own excess is in question), and its trend band must hold 2 of its shells."""
-    problem = unmeasurable(large) or unmeasurable(small)
-    if problem:
-        return problem
+    for box in (large, small):
+        problem = unmeasurable(box)
+        if problem:
+            return f"N = {box.n_particles}: {problem}"
     k0 = small.shell_k[0]
     if k0 < large.shell_k[1]:
         return (f"k₀ = {k0:.3g} lies below the larger box's shell 2 (k = {large.shell_k[1]:.3g}): its value there "
                 "would lean on its own shell 1")
     band = (small.shell_k[1], small.shell_k[small.window - 1])
-    if np.sum((large.shell_k >= band[0]) & (large.shell_k <= band[1])) < MIN_TREND_SHELLS:
-        return "the larger box has fewer than 2 shells in the smaller box's trend band"
+    if np.sum((large.shell_k >= band[0]) & (large.shell_k <= band[1])) < MIN_BAND_SHELLS:
+        return f"the larger box has fewer than {MIN_BAND_SHELLS} shells in the smaller box's trend band"
     return None
 
 
@@ -194,8 +232,7 @@ def size_comparison(large: ShellRows, small: ShellRows, confidence: float, resam
         raise ValueError(f"N = {large.n_particles} against {small.n_particles}: {problem}")
     k0 = float(small.shell_k[0])
     band = (float(small.shell_k[1]), float(small.shell_k[small.window - 1]))
-    inside = np.flatnonzero((large.shell_k >= band[0]) & (large.shell_k <= band[1]))
-    large_trend = slice(int(inside[0]), int(inside[-1]) + 1)
+    large_trend = band_shells(large, band)
     small_test, small_trend = slice(0, 1), slice(1, small.window)
 
     def at_k0(m_large: np.ndarray) -> float:
@@ -215,11 +252,12 @@ def size_comparison(large: ShellRows, small: ShellRows, confidence: float, resam
 
 def excess_reading(c: SizeComparison) -> str:
     """Which reading of the smaller box's lowest-shell excess the comparison allows: none
-    where that excess is within its errors; 'stays at k0' where the large box has an excess
-    at k0 (X excludes 1) as large as the smaller box's (X / e holds 1); 'moves with the box'
-    for the reverse; 'cannot tell' where both readings fit; 'neither' where neither does."""
-    if c.small_excess.holds(1.0):
-        return "no reading: the smaller box's shell 1 is within the errors of its trend, so there is no excess to follow"
+    where that box's shell 1 is not significantly above its trend (e's interval reaches 1 or
+    lies below it: nothing to follow); 'stays at k0' where the large box has an excess at k0
+    (X excludes 1) as large as the smaller box's (X / e holds 1); 'moves with the box' for
+    the reverse; 'cannot tell' where both readings fit; 'neither' where neither does."""
+    if c.small_excess.low <= 1.0:
+        return "no reading: the smaller box's shell 1 is not significantly above its trend, so there is no excess to follow"
     at_k0, same = not c.large_at_k0.holds(1.0), c.large_over_small.holds(1.0)
     if at_k0 and same:
         return "stays at k₀: the larger box has the smaller box's excess at k₀"

@@ -18,10 +18,13 @@ from formats.tables import read_csv, write_csv, write_text
 
 from .fits import paired_exponent_difference, paired_mean_difference
 from .low_k import (
+    MIN_BAND_SHELLS,
     MIN_TREND_SHELLS,
+    ShellRows,
     compared_at,
     excess_reading,
     lowest_shells_excess,
+    shell_over_band_trend,
     shell_rows,
     shells_below,
     size_comparison,
@@ -218,6 +221,27 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     return lines + extra
 
 
+def _shells_below_text(r: ShellRows, small: ShellRows, n_small: int, confidence: float, resamples: int) -> str:
+    """The largest box's shells below k0 = the smaller box's shell-1 k: each over the trend
+    on the smaller box's trend band (like for like with that box's excess), then together
+    over the trend of the rest of the nu window."""
+    k0 = small.shell_k[0]
+    band = (float(small.shell_k[1]), float(small.shell_k[small.window - 1]))
+    b = shells_below(r, k0)
+    held = int(np.sum((r.shell_k >= band[0]) & (r.shell_k <= band[1])))
+    if held < MIN_BAND_SHELLS:
+        return (f"{'shell 1' if b == 1 else f'shells 1–{b}'} below k₀ = {k0:.3g}; N = {n_small}'s trend band "
+                f"(k = {band[0]:.3g}–{band[1]:.3g}) holds {held} of N = {r.n_particles}'s shells, too few for a trend "
+                f"(the previous column has shell 1 over this box's own)")
+    each = "; ".join(f"shell {i} (k = {r.shell_k[i - 1]:.3g}) "
+                     f"{shell_over_band_trend(r, i, band, confidence, resamples).text()}" for i in range(1, b + 1))
+    capped = min(b, r.window - MIN_TREND_SHELLS)
+    together = (f"; shells 1–{capped} over the trend of {capped + 1}–{r.window}: "
+                f"{lowest_shells_excess(r, capped, confidence, resamples).text()}" if capped > 1 else "")
+    return (f"below k₀ = {k0:.3g}, each over the trend on k = {band[0]:.3g}–{band[1]:.3g} (N = {n_small}'s shells "
+            f"2–{small.window}): {each}{together}")
+
+
 def low_k_excess_lines(by_size: dict[str, dict[int, xr.Dataset]], confidence: float, resamples: int) -> list[str]:
     """Markdown: where the low-k excess sits (analysis.low_k), for each condition
     (``by_size``: condition -> {N: its ensemble}): per N, shell 1 over the trend of the
@@ -229,20 +253,22 @@ def low_k_excess_lines(by_size: dict[str, dict[int, xr.Dataset]], confidence: fl
              "C̊ here is the 11, 12, 21, 22 block (as ν_block) over ⟨P⟩², per shell, each excess measured against "
              "a power law fitted on other shells of the same box (1 for any power law, whatever its ν). 'Shell 1 over "
              "the trend': shell 1 over the power law of shells 2–m of the ν window, extrapolated. At the largest N, "
-             "the shells below k₀ (the smaller boxes' lowest shell-mean k), each over the power law of the rest of "
-             "the ν window at its k, averaged. Then, against each smaller box at k₀ = its shell-1 k: its excess e "
+             "each shell below k₀ (the smaller boxes' lowest shell-mean k) over the power law on the k band of that "
+             "smaller box's shells 2–m (like for like with its excess), then those shells together over the trend of "
+             "the rest of the ν window. Then, against each smaller box at k₀ = its shell-1 k: its excess e "
              "(its shell 1 over its trend) and the largest box's C̊ at k₀ (interpolated between its shells) over its "
              "own power law on the smaller box's trend band, X. An excess that stays at k₀ gives X = e > 1, one "
-             "that moves with the box X = 1 < e; no reading where e is within its errors. "
+             "that moves with the box X = 1 < e; no reading unless e is significantly above 1. "
              f"Intervals: {pct} bootstrap over samples, the ensembles resampled independently (docs/verdicts.md).",
              "", "| condition | N | shell 1: k, C̊/⟨P⟩² | shell 1 over the trend of shells 2–m | "
-             "shells below k₀ over the trend of the rest |", "|---|---|---|---|---|"]
+             "the shells below k₀ over the trend |", "|---|---|---|---|---|"]
     pairs = ["", "| condition | N against N | k₀ (trend band) | smaller box: shell 1 over its trend, e | "
              "largest box at k₀ over its trend, X | X / e | reading |", "|---|---|---|---|---|---|---|"]
     for condition, sizes in by_size.items():
         rows = {n: shell_rows(ds) for n, ds in sorted(sizes.items())}
         largest = max(rows)
-        k0 = min((r.shell_k[0] for n, r in rows.items() if n != largest and not unmeasurable(r)), default=None)
+        measurable = {n: r for n, r in rows.items() if n != largest and not unmeasurable(r)}
+        reach = min(measurable, key=lambda n: measurable[n].shell_k[0], default=None)  # the smallest k0
         for n, r in rows.items():
             problem = unmeasurable(r)
             if problem:
@@ -250,11 +276,8 @@ def low_k_excess_lines(by_size: dict[str, dict[int, xr.Dataset]], confidence: fl
                 continue
             first = lowest_shells_excess(r, 1, confidence, resamples)
             below = "—"
-            if n == largest and k0 is not None:
-                b = min(shells_below(r, k0), r.window - MIN_TREND_SHELLS)
-                below = (f"shell 1 alone lies below k₀ = {k0:.3g}" if b == 1 else
-                         f"shells 1–{b} (k = {r.shell_k[0]:.3g}–{r.shell_k[b - 1]:.3g}, below k₀ = {k0:.3g}) over "
-                         f"the trend of {b + 1}–{r.window}: {lowest_shells_excess(r, b, confidence, resamples).text()}")
+            if n == largest and reach is not None:
+                below = _shells_below_text(r, measurable[reach], reach, confidence, resamples)
             lines.append(f"| {condition} | {n} | {r.shell_k[0]:.3g}, {r.rows[:, 0].mean():.3g} | "
                          f"{first.text()} (m = {r.window}) | {below} |")
         for n, small in rows.items():

@@ -1,7 +1,8 @@
 """Where the low-k excess sits: the 11, 12, 21, 22 block of C_ring (as nu_block) over
 <P>^2 against k, one panel per condition, the sizes overlaid (claims.md, "Where the low-k
-excess sits").  An excess at a fixed k lies on one curve at every N; one carried by the
-box's lowest mode rises at each size's first point.  Dotted verticals mark the smaller
+excess sits").  A rise at a fixed k appears at that k at every N (the curves' amplitudes
+may differ between sizes); one carried by the box's lowest mode rises at each size's first
+point.  Dotted verticals mark the smaller
 boxes' lowest shells, k^-1 (the paper's anomaly) is drawn through the largest box's first
 point for comparison."""
 
