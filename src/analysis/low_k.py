@@ -62,7 +62,6 @@ class Ratio:
     low: float
     high: float
     undefined: int = 0
-
     resamples: int = 0
 
     def unreliable(self) -> bool:
@@ -167,10 +166,24 @@ def lowest_shells_excess(shells: ShellRows, below: int, confidence: float, resam
     return _bootstrap([s.rows], lambda m: over_trend(s.shell_k, m, test, trend), confidence, resamples)
 
 
+def trend_band(shells: ShellRows) -> tuple[float, float]:
+    """The k band [1/length] of a box's trend: the shell-mean k of its shells 2 and m."""
+    return float(shells.shell_k[1]), float(shells.shell_k[shells.window - 1])
+
+
+def _inside(shells: ShellRows, band: tuple[float, float]) -> np.ndarray:
+    return np.flatnonzero((shells.shell_k >= band[0]) & (shells.shell_k <= band[1]))
+
+
+def shells_in_band(shells: ShellRows, band: tuple[float, float]) -> int:
+    """How many shells have a mean k in ``band`` [1/length]."""
+    return int(_inside(shells, band).size)
+
+
 def band_shells(shells: ShellRows, band: tuple[float, float]) -> slice:
     """The shells whose mean k lies in ``band`` [1/length], as a slice (MIN_BAND_SHELLS
     at least)."""
-    inside = np.flatnonzero((shells.shell_k >= band[0]) & (shells.shell_k <= band[1]))
+    inside = _inside(shells, band)
     if inside.size < MIN_BAND_SHELLS:
         raise ValueError(f"N = {shells.n_particles}: {inside.size} shells in k = {band[0]:.3g}-{band[1]:.3g}; "
                          f"a trend on a band needs {MIN_BAND_SHELLS}")
@@ -219,8 +232,7 @@ def compared_at(large: ShellRows, small: ShellRows) -> str | None:
     if k0 < large.shell_k[1]:
         return (f"k₀ = {k0:.3g} lies below the larger box's shell 2 (k = {large.shell_k[1]:.3g}): its value there "
                 "would lean on its own shell 1")
-    band = (small.shell_k[1], small.shell_k[small.window - 1])
-    if np.sum((large.shell_k >= band[0]) & (large.shell_k <= band[1])) < MIN_BAND_SHELLS:
+    if shells_in_band(large, trend_band(small)) < MIN_BAND_SHELLS:
         return f"the larger box has fewer than {MIN_BAND_SHELLS} shells in the smaller box's trend band"
     return None
 
@@ -231,7 +243,7 @@ def size_comparison(large: ShellRows, small: ShellRows, confidence: float, resam
     if problem:
         raise ValueError(f"N = {large.n_particles} against {small.n_particles}: {problem}")
     k0 = float(small.shell_k[0])
-    band = (float(small.shell_k[1]), float(small.shell_k[small.window - 1]))
+    band = trend_band(small)
     large_trend = band_shells(large, band)
     small_test, small_trend = slice(0, 1), slice(1, small.window)
 

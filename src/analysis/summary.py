@@ -27,7 +27,9 @@ from .low_k import (
     shell_over_band_trend,
     shell_rows,
     shells_below,
+    shells_in_band,
     size_comparison,
+    trend_band,
     unmeasurable,
 )
 from .packing_checks import final_state, packing_problems
@@ -226,9 +228,9 @@ def _shells_below_text(r: ShellRows, small: ShellRows, n_small: int, confidence:
     on the smaller box's trend band (like for like with that box's excess), then together
     over the trend of the rest of the nu window."""
     k0 = small.shell_k[0]
-    band = (float(small.shell_k[1]), float(small.shell_k[small.window - 1]))
+    band = trend_band(small)
     b = shells_below(r, k0)
-    held = int(np.sum((r.shell_k >= band[0]) & (r.shell_k <= band[1])))
+    held = shells_in_band(r, band)
     if held < MIN_BAND_SHELLS:
         return (f"{'shell 1' if b == 1 else f'shells 1–{b}'} below k₀ = {k0:.3g}; N = {n_small}'s trend band "
                 f"(k = {band[0]:.3g}–{band[1]:.3g}) holds {held} of N = {r.n_particles}'s shells, too few for a trend "

@@ -2,9 +2,8 @@
 <P>^2 against k, one panel per condition, the sizes overlaid (claims.md, "Where the low-k
 excess sits").  A rise at a fixed k appears at that k at every N (the curves' amplitudes
 may differ between sizes); one carried by the box's lowest mode rises at each size's first
-point.  Dotted verticals mark the smaller
-boxes' lowest shells, k^-1 (the paper's anomaly) is drawn through the largest box's first
-point for comparison."""
+point.  Dotted verticals mark the smaller boxes' lowest shells; k^-1 (the paper's anomaly)
+is drawn through the largest box's first point for comparison."""
 
 from __future__ import annotations
 
