@@ -25,7 +25,10 @@ conditions:
      sizes: [2048], samples: 8}
   # Tests of the protocol choices the paper leaves unstated (docs/reference-study.md, "What
   # could make nu ~ 1"): frictional_A with one choice changed, seeds 1-8 at N = 2048, each
-  # seed-paired with frictional_A's.  Not roles: they enter no claim of the paper.
+  # seed-paired with frictional_A's.  Not roles: they enter no claim of the paper.  Each
+  # also caps its compression cycles at 400 (max_cycles, a bound on cost, not a choice of
+  # the protocol): the reference takes 100-116, the dilute start ~220, so a packing that
+  # reaches 400 is stuck and fails after ~2 h of a core instead of ~10 h at the default 2000
   # 1. the paper's schedule read literally: every relaxation the paper's 5e5 MD steps at
   #    dt = 1e-4 (50 time units), the added damping a drag on velocities alone (fix viscous),
   #    no final relaxation: the packing is the first relaxed state in the target window, as it
@@ -33,31 +36,33 @@ conditions:
   #    not say how it lands in a window).  The adaptive timestep stays (equivalent to a fixed 1e-4, docs/notes/timestep-control.md;
   #    a fixed one costs 4x the MD steps).  Its spectra are of the contact stress as it is
   - {name: test_literal_schedule, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {relaxation: fixed, spin_drag: false, final_state: as_relaxed}}
-  # 2. the size of the added damping: a tenth, on velocities alone; the final relaxation as in
-  #    the reference (damping 10 on velocities and spins: balanced packings, only the history
-  #    differs).  overshoot_time scales with the damping time (10 of them, as at drag 1).  Its
-  #    relaxations before jamming run to the 50-unit cap, the paper's length: free spins do
-  #    not decay without a spin drag, and the rest criterion counts |w| R
+     engine: {relaxation: fixed, spin_drag: false, final_state: as_relaxed, max_cycles: 400}}
+  # 2. the size of the added damping: a tenth, on velocities alone (the two changes the
+  #    issue names together: its verdict is on both); the final relaxation as in the
+  #    reference (damping 10 on velocities and spins: balanced packings, only the history
+  #    differs).  overshoot_time 100 (10 damping times, as 10 at drag 1) lies past the 50-unit
+  #    cap on a relaxation, so no relaxation ends early on an overshoot: each runs to rest,
+  #    balance or the cap.  Its relaxations before jamming run to the cap, the paper's
+  #    length: free spins do not decay without a spin drag, and the rest criterion counts |w| R
   - {name: test_weak_drag, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {global_damping: 0.1, spin_drag: false, overshoot_time: 100.0}}
+     engine: {global_damping: 0.1, spin_drag: false, overshoot_time: 100.0, max_cycles: 400}}
   # 3. a more dilute start (the paper: "a large two-dimensional box")
   - {name: test_dilute_start, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {initial_packing_fraction: 0.10}}
+     engine: {initial_packing_fraction: 0.10, max_cycles: 400}}
   # 4. dissipative collisions: gamma_n' = gamma_t' = 4600 gives a normal restitution of 0.90 at
   #    the dilute phase's impact speeds ~1e-3 (0.85-0.94 over 1e-2-1e-4), against 0.999 of the
   #    reference's 50 (engine.contact_law.normal_restitution)
   - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {gamma_n: 4600.0, gamma_t: 4600.0}}
+     engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
   # 5. a higher target pressure (the paper gives none): 10x
   - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {target_pressure: 100.0}}
+     engine: {target_pressure: 100.0, max_cycles: 400}}
   # 6. a slower compression: a third of the reference's rate per unit time (the paper's rate
   #    per MD step at a larger timestep; its relaxations stay 50 time units at most).  A stage
   #    of 5e-3 strain then lasts 30 time units, and the rest criterion of the dilute
   #    relaxations, tied to the compression's affine speed, is 3x stricter
   - {name: test_slow_compression, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {strain_rate: 1.6666666666666666e-4}}
+     engine: {strain_rate: 1.6666666666666666e-4, max_cycles: 400}}
 sizes: [1024, 2048, 16000]
 samples: [16, 16, 8]           # 8 at the paper's N = 16000: 1.3-2 h of both cores each
 results: results/reference

@@ -244,15 +244,18 @@ def protocol_tests():
     `engine:` section of its own whose other engine parameters are a role's condition's: a
     test of the protocol choices that section sets ("key: value, ..."), against that role
     at the condition's largest N ("What could make nu ~ 1" in claims.md)."""
+    from engine.params import COST_BOUNDS
+
     found = {}
     for c in config["conditions"]:
         name, own = c["name"], c.get("engine", {})
-        if not own or name in ROLES.values():
+        chosen = {key: value for key, value in own.items() if key not in COST_BOUNDS}  # a bound on cost is no choice
+        if not chosen or name in ROLES.values():
             continue
         rest = {key: value for key, value in ENGINE[name].items() if key not in own}
         for reference in ROLES.values():
             if reference in ENGINE and rest == {k: v for k, v in ENGINE[reference].items() if k not in own}:
-                choice = ", ".join(f"{key}: {json.dumps(value)}" for key, value in own.items())  # YAML's spelling
+                choice = ", ".join(f"{key}: {json.dumps(value)}" for key, value in chosen.items())  # YAML's spelling
                 found[name] = (reference, max(condition_sizes(name)), choice)
                 break
     return found

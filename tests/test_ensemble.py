@@ -39,6 +39,10 @@ def test_ensemble_of_normal_fluctuations():
     for name in ds.data_vars:
         assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
     assert ds["pressure_transform"].sizes == {"m": 3, "r": 64}
+    # the per-sample rows are the terms of the shell means they stand for
+    np.testing.assert_allclose(ds["C11_radial_per_sample"].mean("sample"), ds["C_radial_shell"][0, 0], rtol=1e-12)
+    block = ds["C_radial_shell"].values[:2, :2].mean(axis=(0, 1))
+    np.testing.assert_allclose(ds["C_pressure_block_per_sample"].mean("sample"), block, rtol=1e-12)
 
 
 def test_ensemble_cli_writes_the_file(tmp_path):

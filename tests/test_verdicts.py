@@ -239,8 +239,39 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     assert "**supported**" in claims["spin_drag: False"] and "8 pairs" in claims["spin_drag: False"]
     assert "**supported**" in claims["target_pressure: 100"]
     assert "**contradicted**" in claims["relaxation: fixed"] and "the choice changes ν" in claims["relaxation: fixed"]
-    ratios = {line.split("|")[1].strip(): line.split("|")[5] for line in lines if line.startswith("| t_")}
+    ratios = {line.split("|")[1].strip(): line.split("|")[6] for line in lines if line.startswith("| t_")}
     assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("1.00 ±")
+
+
+def test_protocol_test_rows_give_nu_of_c11_where_residual_forces_part_it_from_the_block(tmp_path):
+    """A test whose C_ring_11 alone is steepened by k^-1 (what residual forces do, Eq. div,
+    while the block does not see them): its nu_block row is supported (Δν_block = 0), and,
+    as it is unbalanced, a row of nu of C_ring_11 says the choice moves ν by 1
+    (contradicted); the same ensemble marked balanced (C_ring_11 = block to round-off) has
+    no such row; the table gives both exponents."""
+    from analysis.summary import BALANCE_ROUNDOFF, protocol_test_lines
+    from test_ensemble import spectra
+
+    samples = spectra(8, seed=7)
+    reference = synthetic_ensemble(tmp_path / "reference.nc", samples, list(range(1, 9)))
+    unbalanced = reference.copy(deep=True)
+    k = unbalanced["shell_k"].values
+    unbalanced["C11_radial_per_sample"] = unbalanced["C11_radial_per_sample"] / k
+    unbalanced.attrs.update(balance_max_relative=0.3)
+    balanced = unbalanced.copy(deep=True)
+    balanced.attrs.update(balance_max_relative=0.1 * BALANCE_ROUNDOFF)
+    lines = protocol_test_lines({"t_unbalanced": (unbalanced, reference, "frictional_A", "final_state: as_relaxed"),
+                                 "t_balanced": (balanced, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
+    block = {line.split(":")[2].split(" against")[0].strip(): line for line in lines if " leaves ν as it is: t_" in line}
+    c11 = [line for line in lines if " leaves ν of C̊₁₁ as it is: t_" in line]
+    assert "**supported**" in block["t_unbalanced"] and "**supported**" in block["t_balanced"]
+    assert len(c11) == 1 and "t_unbalanced" in c11[0] and "**contradicted**" in c11[0]
+    delta, low, high = map(float, re.search(r"Δν of C̊₁₁ = (\S+) \[(\S+), (\S+)\] \(seed", c11[0]).groups())
+    assert abs(delta - 1) < 1e-9 and low == pytest.approx(1, abs=1e-9) and high == pytest.approx(1, abs=1e-9)
+    header = next(line for line in lines if line.startswith("| test |"))
+    assert "| ν_block | ν of C̊₁₁ |" in header
+    columns = len(lines[lines.index(header) + 1].split("|"))  # the |---| row: the header escapes a |
+    assert all(len(line.split("|")) == columns for line in lines if line.startswith("| t_"))
 
 
 def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):

@@ -221,6 +221,7 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
         "C_radial_shell": c.radial_shell, "C_radial_shell_error": c.radial_shell_error,
         "C_pressure_block_shell": block_average(c.radial_shell),
         "C_pressure_block_per_sample": np.stack([block_average(row) for row in per_shell]),
+        "C11_radial_per_sample": per_shell[:, 0, 0],
         "V_P": vp, "V_P_error": vp_error, "V_P_fluctuation": vp_rows[:, :-1].mean(axis=0), "V_P_truncation": truncation,
         "pressure_transform": pressure_t, "torque_transform": torque_t,
     }

@@ -109,14 +109,24 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     write_csv(rows, EXPONENT_COLUMNS, out)
 
 
-def paired_nu_block_difference(first: xr.Dataset, second: xr.Dataset, confidence: float,
-                               resamples: int) -> tuple[float, float, float, int] | None:
-    """nu_block(first) - nu_block(second), seed-paired over the seeds both ensembles hold
-    (conditions that share seeds share their start states: the friction switch against the
-    standard protocol, one rolling law against the other), with its bootstrap interval and
-    the number of pairs; None where the ensembles lack per-sample rows or share fewer than
-    2 seeds."""
-    name = "C_pressure_block_per_sample"
+# the per-sample shell rows and the fit window of each exponent a seed-paired contrast can
+# take: nu_block from the 11, 12, 21, 22 block, nu from C_ring_11 alone (the paper's own
+# quantity; the two are one number in balanced samples, Eq. mech)
+PAIRED_ROWS = {"nu_block": ("C_pressure_block_per_sample", "nu_block_window"),
+               "nu": ("C11_radial_per_sample", "nu_window")}
+# C_ring_11 and the block differ by round-off alone in balanced ensembles (at most 3e-10
+# relative over the reference's nu windows); past this, nu of C_ring_11 gets its own row
+BALANCE_ROUNDOFF = 1e-6
+
+
+def paired_nu_difference(first: xr.Dataset, second: xr.Dataset, confidence: float, resamples: int,
+                         exponent: str = "nu_block") -> tuple[float, float, float, int] | None:
+    """``exponent`` (nu_block or nu, :data:`PAIRED_ROWS`) of first minus that of second,
+    seed-paired over the seeds both ensembles hold (conditions that share seeds share
+    their start states: the friction switch against the standard protocol, one rolling law
+    against the other), with its bootstrap interval and the number of pairs; None where
+    the ensembles lack per-sample rows or share fewer than 2 seeds."""
+    name, window = PAIRED_ROWS[exponent]
     if name not in first or name not in second:
         return None
     seeds_a, seeds_b = list(first["sample_seed"].values), list(second["sample_seed"].values)
@@ -126,8 +136,8 @@ def paired_nu_block_difference(first: xr.Dataset, second: xr.Dataset, confidence
     rows_a = first[name].values[[seeds_a.index(s) for s in common]]
     rows_b = second[name].values[[seeds_b.index(s) for s in common]]
     value, low, high = paired_exponent_difference(
-        (first["shell_k"].values, rows_a, tuple(first.attrs["nu_block_window"])),
-        (second["shell_k"].values, rows_b, tuple(second.attrs["nu_block_window"])),
+        (first["shell_k"].values, rows_a, tuple(first.attrs[window])),
+        (second["shell_k"].values, rows_b, tuple(second.attrs[window])),
         confidence=confidence, resamples=resamples)
     return value, low, high, len(common)
 
@@ -156,18 +166,19 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Datase
 
 
 def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], standard: tuple[str, xr.Dataset],
-                   confidence: float, resamples: int) -> str:
-    """A claims row: ``subject`` leaves nu_block as it is (analysis.verdicts.leaves_nu_unchanged),
-    the (name, ensemble) ``changed`` seed-paired with ``standard``, the unpaired difference
-    of the whole ensembles beside it."""
+                   confidence: float, resamples: int, exponent: str = "nu_block") -> str:
+    """A claims row: ``subject`` leaves ``exponent`` (nu_block or nu, :data:`PAIRED_ROWS`)
+    as it is (analysis.verdicts.leaves_nu_unchanged), the (name, ensemble) ``changed``
+    seed-paired with ``standard``, the unpaired difference of the whole ensembles beside it."""
     (condition, a), (reference, b) = changed, standard
-    contrast = paired_nu_block_difference(a, b, confidence, resamples)
+    contrast = paired_nu_difference(a, b, confidence, resamples, exponent)
     if contrast is None:
         return f"| {claim} | no seed the two ensembles share | — | — | — |"
     anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name}, "
                         f"{int(ds.attrs['n_samples'])} samples)" for name, ds in ((reference, b), (condition, a)))
-    v = leaves_nu_unchanged(contrast, claim, anomaly, subject)
-    unpaired = difference(dict(a.attrs), dict(b.attrs), "nu_block", "ν_block", claim, 1.0).statistic
+    symbol = {"nu_block": "ν_block", "nu": "ν of C̊₁₁"}[exponent]
+    v = leaves_nu_unchanged(contrast, claim, anomaly, subject, symbol)
+    unpaired = difference(dict(a.attrs), dict(b.attrs), exponent, symbol, claim, 1.0).statistic
     return f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |"
 
 
@@ -194,7 +205,10 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     leaves open (``tests``: condition -> (its ensemble, the role condition's ensemble at
     the same N, that condition's name, the choice in words)), whether the choice moves
     nu_block by half the paper's nu or more, seed-paired, with the low-k C_ring_11 ratio, the
-    spread of the samples' pressures and the balance of the test ensemble beside it."""
+    spread of the samples' pressures and the balance of the test ensemble beside it.  Where
+    C_ring_11 and the block differ by more than round-off (:data:`BALANCE_ROUNDOFF`:
+    unbalanced packings, taken as relaxed), nu of C_ring_11, the paper's own quantity and
+    the one residual forces steepen (Eq. div), gets a row of its own."""
     lines = ["", "## What could make ν ≈ 1: the protocol's unstated choices", "",
              "Each test changes one choice the paper leaves open and is seed-paired with the condition it "
              "varies (the same seeds: the same start states, unless the test changes the start). A verdict "
@@ -203,22 +217,29 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
              "on ν ≈ 1 are in the measured column; the packing statistics and the diagnostics below list the "
              "tests too. The spectra of packings taken as relaxed (final_state: as_relaxed) are of the contact "
              "stress as it is (Eq. hardy, without a kinetic part), their residual forces included; the "
-             "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div).", "",
+             "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div). The block does not "
+             "see residual forces, C̊₁₁ does: where the two differ by more than round-off (relative "
+             f"{BALANCE_ROUNDOFF:g}), ν of C̊₁₁, the paper's quantity, has a row of its own; in balanced packings "
+             "the two are one number (Eq. mech).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
-    extra = ["", "| test | choice | N | ν_block | low-k C̊₁₁/⟨P⟩² over the reference's (shells 1–2) | "
+    extra = ["", "| test | choice | N | ν_block | ν of C̊₁₁ | low-k C̊₁₁/⟨P⟩² over the reference's (shells 1–2) | "
              "residual-force term / C̊₁₁ (shells 1–2) | P spread | "
-             r"balance: max \|C̊₁₁ − C̊₁₂\| / C̊₁₁ over the ν window |", "|---|---|---|---|---|---|---|---|"]
+             r"balance: max \|C̊₁₁ − C̊₁₂\| / C̊₁₁ over the ν window |", "|---|---|---|---|---|---|---|---|---|"]
     for condition, (changed, standard, reference, choice) in tests.items():
         n = int(changed.attrs["n_particles"])
         claim = f"{choice} leaves ν as it is: {condition} against {reference}, N = {n}"
         lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard), confidence,
                                     resamples))
         a = changed.attrs
+        if a["balance_max_relative"] > BALANCE_ROUNDOFF:
+            lines.append(_nu_change_row(claim.replace("leaves ν", "leaves ν of C̊₁₁"), "the choice",
+                                        (condition, changed), (reference, standard), confidence, resamples, "nu"))
         ratio, error = low_k_ratio(changed, standard)
         residual = float(np.mean(changed["C11_residual_force_shell"].values[:2]
                                  / changed["C_radial_shell"].values[0, 0, :2]))
         extra.append(f"| {condition} | {choice} | {n} | {a['nu_block']:.2f} [{a['nu_block_low']:.2f}, "
-                     f"{a['nu_block_high']:.2f}] | {ratio:.2f} ± {error:.2f} | {residual:.2g} | "
+                     f"{a['nu_block_high']:.2f}] | {a['nu']:.2f} [{a['nu_low']:.2f}, {a['nu_high']:.2f}] | "
+                     f"{ratio:.2f} ± {error:.2f} | {residual:.2g} | "
                      f"{100 * a['pressure_spread']:.2f} % | {a['balance_max_relative']:.2g} |")
     return lines + extra
 
@@ -455,7 +476,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
     shells = (frictional["C_radial_shell"].values, frictional["C_radial_shell_error"].values)
     verdicts = paper_verdicts(*(dict(by_role[r].attrs) if r in by_role else None
                                 for r in ("frictional", "frictional_B", "frictionless", "switch")), shells, confidence,
-                              paired_nu_block_difference(by_role["switch"], frictional, confidence, resamples)
+                              paired_nu_difference(by_role["switch"], frictional, confidence, resamples)
                               if "switch" in by_role else None)
     counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED, NOT_YET)}
     excess, size_a, size_b = verdicts[0].verdict, verdicts[2].verdict, verdicts[3].verdict  # paper_verdicts' order

@@ -160,18 +160,18 @@ def paired_difference(contrast: tuple[float, float, float, int], symbol: str, cl
 
 
 def leaves_nu_unchanged(contrast: tuple[float, float, float, int], claim: str, anomaly: str,
-                        subject: str = "the convention") -> Verdict:
+                        subject: str = "the convention", symbol: str = "ν_block") -> Verdict:
     """A choice (``subject``: a convention of the contact law, the rolling law of Eq.
     rotation against LAMMPS's; or a choice of the protocol the paper leaves open) leaves
-    nu_block as it is, an equivalence test on the seed-paired difference (value, low,
-    high, pairs): supported where the interval lies within +-SMALLEST_ANOMALY (it excludes
-    any change worth the name, even if it also excludes 0), contradicted where it lies
-    beyond (it excludes every smaller change: the choice moves nu by half the paper's nu or
-    more), else undecided; ``anomaly``: the two ensembles' own anomaly verdicts, for the
-    statistic."""
+    the exponent ``symbol`` (nu_block, or nu of C_ring_11) as it is, an equivalence test on
+    the seed-paired difference (value, low, high, pairs): supported where the interval lies
+    within +-SMALLEST_ANOMALY (it excludes any change worth the name, even if it also
+    excludes 0), contradicted where it lies beyond (it excludes every smaller change: the
+    choice moves nu by half the paper's nu or more), else undecided; ``anomaly``: the two
+    ensembles' own anomaly verdicts, for the statistic."""
     delta, low, high, pairs = contrast
     margin = SMALLEST_ANOMALY
-    statistic = _text("Δν_block", delta, low, high) + f" (seed-paired, {pairs} pairs); anomaly verdicts: {anomaly}"
+    statistic = _text(f"Δ{symbol}", delta, low, high) + f" (seed-paired, {pairs} pairs); anomaly verdicts: {anomaly}"
     test = f"paired interval within ±{margin:g}: supported; beyond ±{margin:g}: contradicted"
     if not (np.isfinite(low) and np.isfinite(high)):
         return Verdict(claim, statistic, test, UNDECIDED, "no finite bootstrap interval")

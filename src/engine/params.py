@@ -37,6 +37,11 @@ def without_neutral_later(values: dict[str, Any]) -> dict[str, Any]:
             if key not in NEUTRAL_LATER_PARAMETERS or NEUTRAL_LATER_PARAMETERS[key] != value}
 
 
+# engine parameters that bound a run's cost and change no packing that completes: a
+# condition that sets them tests no choice of the protocol (rules/common.smk)
+COST_BOUNDS = frozenset({"max_cycles"})
+
+
 class ConfigError(ValueError):
     """An engine parameter is missing, of the wrong type or out of range."""
 

@@ -29,6 +29,8 @@ VARIABLES = {
     "C_pressure_block_shell": (_SHELL, STRESS2, "mean of radial 11, 12, 21, 22"),
     "C_pressure_block_per_sample": (("sample",) + _SHELL, STRESS2, "each sample's term of C_pressure_block_shell "
                                     "(its mean over samples): for bootstraps and seed-paired contrasts"),
+    "C11_radial_per_sample": (("sample",) + _SHELL, STRESS2, "each sample's term of C_radial_shell's 11 entry: for "
+                              "seed-paired contrasts of nu where residual forces part C_ring_11 from the block"),
     "V_P": (_RADIUS, PRESSURE2, "pressure variance on circles, Eq. (eqvar)"),
     "V_P_error": (_RADIUS, PRESSURE2, "bootstrap standard deviation of V_P"),
     "V_P_fluctuation": (_RADIUS, PRESSURE2, "V_P without the spread of the samples' mean pressures (the k = 0 term)"),
