@@ -27,8 +27,9 @@ conditions:
   # could make nu ~ 1"): frictional_A with one choice changed, seeds 1-8 at N = 2048, each
   # seed-paired with frictional_A's.  Not roles: they enter no claim of the paper.  Each
   # also caps its compression cycles at 400 (max_cycles, a bound on cost, not a choice of
-  # the protocol): the reference takes 100-116, the dilute start ~220, so a packing that
+  # the protocol): frictional_A takes 100-106, the dilute start ~220, so a packing that
   # reaches 400 is stuck and fails after ~2 h of a core instead of ~10 h at the default 2000
+  # (an engine parameter all the same: a change of it reruns the test's packings)
   # 1. the paper's schedule read literally: every relaxation the paper's 5e5 MD steps at
   #    dt = 1e-4 (50 time units), the added damping a drag on velocities alone (fix viscous),
   #    no final relaxation: the packing is the first relaxed state in the target window, as it

@@ -243,13 +243,13 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("1.00 ±")
 
 
-def test_protocol_test_rows_give_nu_of_c11_where_residual_forces_part_it_from_the_block(tmp_path):
+def test_protocol_test_rows_give_nu_of_c11_beside_nu_block(tmp_path):
     """A test whose C_ring_11 alone is steepened by k^-1 (what residual forces do, Eq. div,
-    while the block does not see them): its nu_block row is supported (Δν_block = 0), and,
-    as it is unbalanced, a row of nu of C_ring_11 says the choice moves ν by 1
-    (contradicted); the same ensemble marked balanced (C_ring_11 = block to round-off) has
-    no such row; the table gives both exponents."""
-    from analysis.summary import BALANCE_ROUNDOFF, protocol_test_lines
+    while the block does not see them): its nu_block row is supported (Δν_block = 0), its
+    row of nu of C_ring_11 says the choice moves ν by exactly 1 (contradicted), paired and
+    unpaired; a test that changes nothing has both rows supported; the table gives both
+    exponents."""
+    from analysis.summary import protocol_test_lines
     from test_ensemble import spectra
 
     samples = spectra(8, seed=7)
@@ -257,21 +257,28 @@ def test_protocol_test_rows_give_nu_of_c11_where_residual_forces_part_it_from_th
     unbalanced = reference.copy(deep=True)
     k = unbalanced["shell_k"].values
     unbalanced["C11_radial_per_sample"] = unbalanced["C11_radial_per_sample"] / k
-    unbalanced.attrs.update(balance_max_relative=0.3)
-    balanced = unbalanced.copy(deep=True)
-    balanced.attrs.update(balance_max_relative=0.1 * BALANCE_ROUNDOFF)
+    unbalanced.attrs.update({name: reference.attrs[name] + 1 for name in ("nu", "nu_low", "nu_high")})
     lines = protocol_test_lines({"t_unbalanced": (unbalanced, reference, "frictional_A", "final_state: as_relaxed"),
-                                 "t_balanced": (balanced, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
+                                 "t_same": (reference, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
     block = {line.split(":")[2].split(" against")[0].strip(): line for line in lines if " leaves ν as it is: t_" in line}
-    c11 = [line for line in lines if " leaves ν of C̊₁₁ as it is: t_" in line]
-    assert "**supported**" in block["t_unbalanced"] and "**supported**" in block["t_balanced"]
-    assert len(c11) == 1 and "t_unbalanced" in c11[0] and "**contradicted**" in c11[0]
-    delta, low, high = map(float, re.search(r"Δν of C̊₁₁ = (\S+) \[(\S+), (\S+)\] \(seed", c11[0]).groups())
+    c11 = {line.split(":")[2].split(" against")[0].strip(): line for line in lines
+           if " leaves ν of C̊₁₁ as it is: t_" in line}
+    assert set(block) == set(c11) == {"t_unbalanced", "t_same"}
+    assert "**supported**" in block["t_unbalanced"] and "**supported**" in block["t_same"]
+    assert "**supported**" in c11["t_same"] and "**contradicted**" in c11["t_unbalanced"]
+    delta, low, high = map(float, re.search(r"Δν of C̊₁₁ = (\S+) \[(\S+), (\S+)\] \(seed", c11["t_unbalanced"]).groups())
     assert abs(delta - 1) < 1e-9 and low == pytest.approx(1, abs=1e-9) and high == pytest.approx(1, abs=1e-9)
+    unpaired = float(re.search(r"unpaired: Δν of C̊₁₁ = (\S+) ", c11["t_unbalanced"]).group(1))
+    assert unpaired == pytest.approx(1.0, abs=0.005)
     header = next(line for line in lines if line.startswith("| test |"))
     assert "| ν_block | ν of C̊₁₁ |" in header
     columns = len(lines[lines.index(header) + 1].split("|"))  # the |---| row: the header escapes a |
     assert all(len(line.split("|")) == columns for line in lines if line.startswith("| t_"))
+    row = next(line for line in lines if line.startswith("| t_unbalanced |")).split("|")
+    assert row[5].strip().startswith(f"{reference.attrs['nu'] + 1:.2f} [")
+    stale = protocol_test_lines({"t_stale": (reference.drop_vars("C11_radial_per_sample"), reference, "frictional_A",
+                                             "relaxation: fixed")}, 0.95, 50)
+    assert any("lacks `C11_radial_per_sample`" in line and "leaves ν of C̊₁₁" in line for line in stale)
 
 
 def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):

@@ -114,9 +114,6 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
 # quantity; the two are one number in balanced samples, Eq. mech)
 PAIRED_ROWS = {"nu_block": ("C_pressure_block_per_sample", "nu_block_window"),
                "nu": ("C11_radial_per_sample", "nu_window")}
-# C_ring_11 and the block differ by round-off alone in balanced ensembles (at most 3e-10
-# relative over the reference's nu windows); past this, nu of C_ring_11 gets its own row
-BALANCE_ROUNDOFF = 1e-6
 
 
 def paired_nu_difference(first: xr.Dataset, second: xr.Dataset, confidence: float, resamples: int,
@@ -171,6 +168,9 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
     as it is (analysis.verdicts.leaves_nu_unchanged), the (name, ensemble) ``changed``
     seed-paired with ``standard``, the unpaired difference of the whole ensembles beside it."""
     (condition, a), (reference, b) = changed, standard
+    rows = PAIRED_ROWS[exponent][0]
+    if rows not in a or rows not in b:
+        return f"| {claim} | an ensemble lacks `{rows}` (made by an older analysis): redraw it | — | — | — |"
     contrast = paired_nu_difference(a, b, confidence, resamples, exponent)
     if contrast is None:
         return f"| {claim} | no seed the two ensembles share | — | — | — |"
@@ -205,10 +205,10 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     leaves open (``tests``: condition -> (its ensemble, the role condition's ensemble at
     the same N, that condition's name, the choice in words)), whether the choice moves
     nu_block by half the paper's nu or more, seed-paired, with the low-k C_ring_11 ratio, the
-    spread of the samples' pressures and the balance of the test ensemble beside it.  Where
-    C_ring_11 and the block differ by more than round-off (:data:`BALANCE_ROUNDOFF`:
-    unbalanced packings, taken as relaxed), nu of C_ring_11, the paper's own quantity and
-    the one residual forces steepen (Eq. div), gets a row of its own."""
+    spread of the samples' pressures and the balance of the test ensemble beside it; then
+    the same for nu of C_ring_11, the paper's own quantity and the one residual forces
+    steepen (Eq. div), which the block does not see (one number with nu_block in balanced
+    packings, Eq. mech)."""
     lines = ["", "## What could make ν ≈ 1: the protocol's unstated choices", "",
              "Each test changes one choice the paper leaves open and is seed-paired with the condition it "
              "varies (the same seeds: the same start states, unless the test changes the start). A verdict "
@@ -218,9 +218,8 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
              "tests too. The spectra of packings taken as relaxed (final_state: as_relaxed) are of the contact "
              "stress as it is (Eq. hardy, without a kinetic part), their residual forces included; the "
              "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div). The block does not "
-             "see residual forces, C̊₁₁ does: where the two differ by more than round-off (relative "
-             f"{BALANCE_ROUNDOFF:g}), ν of C̊₁₁, the paper's quantity, has a row of its own; in balanced packings "
-             "the two are one number (Eq. mech).", "",
+             "see residual forces, C̊₁₁ does: each test has a second row for ν of C̊₁₁, the paper's quantity, which "
+             "in balanced packings is one number with ν_block (Eq. mech).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
     extra = ["", "| test | choice | N | ν_block | ν of C̊₁₁ | low-k C̊₁₁/⟨P⟩² over the reference's (shells 1–2) | "
              "residual-force term / C̊₁₁ (shells 1–2) | P spread | "
@@ -231,9 +230,8 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
         lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard), confidence,
                                     resamples))
         a = changed.attrs
-        if a["balance_max_relative"] > BALANCE_ROUNDOFF:
-            lines.append(_nu_change_row(claim.replace("leaves ν", "leaves ν of C̊₁₁"), "the choice",
-                                        (condition, changed), (reference, standard), confidence, resamples, "nu"))
+        lines.append(_nu_change_row(claim.replace("leaves ν", "leaves ν of C̊₁₁"), "the choice",
+                                    (condition, changed), (reference, standard), confidence, resamples, "nu"))
         ratio, error = low_k_ratio(changed, standard)
         residual = float(np.mean(changed["C11_residual_force_shell"].values[:2]
                                  / changed["C_radial_shell"].values[0, 0, :2]))

@@ -37,8 +37,9 @@ def without_neutral_later(values: dict[str, Any]) -> dict[str, Any]:
             if key not in NEUTRAL_LATER_PARAMETERS or NEUTRAL_LATER_PARAMETERS[key] != value}
 
 
-# engine parameters that bound a run's cost and change no packing that completes: a
-# condition that sets them tests no choice of the protocol (rules/common.smk)
+# engine parameters that bound a run's cost and change no packing that completes under
+# them: a condition that sets them tests no choice of the protocol (rules/common.smk).
+# They are engine parameters all the same: a change of one reruns the packings it covers
 COST_BOUNDS = frozenset({"max_cycles"})
 
 
