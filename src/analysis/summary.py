@@ -109,11 +109,11 @@ def exponents_table(ensembles: Iterable[tuple[str, str]], out: Path, root: Path 
     write_csv(rows, EXPONENT_COLUMNS, out)
 
 
-# the per-sample shell rows and the fit window of each exponent a seed-paired contrast can
-# take: nu_block from the 11, 12, 21, 22 block, nu from C_ring_11 alone (the paper's own
-# quantity; the two are one number in balanced samples, Eq. mech)
-PAIRED_ROWS = {"nu_block": ("C_pressure_block_per_sample", "nu_block_window"),
-               "nu": ("C11_radial_per_sample", "nu_window")}
+# the per-sample shell rows, the fit window and the symbol of each exponent a seed-paired
+# contrast can take: nu_block from the 11, 12, 21, 22 block, nu from C_ring_11 alone (the
+# paper's own quantity; the two are one number in balanced samples, Eq. mech)
+PAIRED_ROWS = {"nu_block": ("C_pressure_block_per_sample", "nu_block_window", "ν_block"),
+               "nu": ("C11_radial_per_sample", "nu_window", "ν of C̊₁₁")}
 
 
 def paired_nu_difference(first: xr.Dataset, second: xr.Dataset, confidence: float, resamples: int,
@@ -123,7 +123,7 @@ def paired_nu_difference(first: xr.Dataset, second: xr.Dataset, confidence: floa
     their start states: the friction switch against the standard protocol, one rolling law
     against the other), with its bootstrap interval and the number of pairs; None where
     the ensembles lack per-sample rows or share fewer than 2 seeds."""
-    name, window = PAIRED_ROWS[exponent]
+    name, window, _ = PAIRED_ROWS[exponent]
     if name not in first or name not in second:
         return None
     seeds_a, seeds_b = list(first["sample_seed"].values), list(second["sample_seed"].values)
@@ -168,7 +168,7 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
     as it is (analysis.verdicts.leaves_nu_unchanged), the (name, ensemble) ``changed``
     seed-paired with ``standard``, the unpaired difference of the whole ensembles beside it."""
     (condition, a), (reference, b) = changed, standard
-    rows = PAIRED_ROWS[exponent][0]
+    rows, _, symbol = PAIRED_ROWS[exponent]
     if rows not in a or rows not in b:
         return f"| {claim} | an ensemble lacks `{rows}` (made by an older analysis): redraw it | — | — | — |"
     contrast = paired_nu_difference(a, b, confidence, resamples, exponent)
@@ -176,7 +176,6 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
         return f"| {claim} | no seed the two ensembles share | — | — | — |"
     anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name}, "
                         f"{int(ds.attrs['n_samples'])} samples)" for name, ds in ((reference, b), (condition, a)))
-    symbol = {"nu_block": "ν_block", "nu": "ν of C̊₁₁"}[exponent]
     v = leaves_nu_unchanged(contrast, claim, anomaly, subject, symbol)
     unpaired = difference(dict(a.attrs), dict(b.attrs), exponent, symbol, claim, 1.0).statistic
     return f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |"
@@ -226,12 +225,11 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
              r"balance: max \|C̊₁₁ − C̊₁₂\| / C̊₁₁ over the ν window |", "|---|---|---|---|---|---|---|---|---|"]
     for condition, (changed, standard, reference, choice) in tests.items():
         n = int(changed.attrs["n_particles"])
-        claim = f"{choice} leaves ν as it is: {condition} against {reference}, N = {n}"
-        lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard), confidence,
-                                    resamples))
+        for exponent, quantity in (("nu_block", "ν"), ("nu", "ν of C̊₁₁")):
+            claim = f"{choice} leaves {quantity} as it is: {condition} against {reference}, N = {n}"
+            lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard),
+                                        confidence, resamples, exponent))
         a = changed.attrs
-        lines.append(_nu_change_row(claim.replace("leaves ν", "leaves ν of C̊₁₁"), "the choice",
-                                    (condition, changed), (reference, standard), confidence, resamples, "nu"))
         ratio, error = low_k_ratio(changed, standard)
         residual = float(np.mean(changed["C11_residual_force_shell"].values[:2]
                                  / changed["C_radial_shell"].values[0, 0, :2]))
