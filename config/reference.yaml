@@ -65,7 +65,7 @@ conditions:
   - {name: test_slow_compression, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      engine: {strain_rate: 1.6666666666666666e-4, max_cycles: 400}}
 sizes: [1024, 2048, 16000]
-samples: [16, 16, 8]           # 8 at the paper's N = 16000: 1.3-2 h of both cores each
+samples: [16, 16, 8]           # 8 at the paper's N = 16000: 1.3-2.5 h of both cores each
 results: results/reference
 analysis:
   n_max: 48                     # k up to 2 pi 48 / L ~ 8 at N = 2048 (L ~ 38), past the first peak;
