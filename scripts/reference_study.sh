@@ -9,7 +9,7 @@
 #   N16000-1   frictional_A and frictionless at N = 16000, seeds alternating (A1, F1, A2, ...)
 #   N16000-2   switch and frictional_B at N = 16000, seeds alternating
 #   protocol-tests  the tests of the protocol's unstated choices (the conditions with an engine section of their own) at
-#              N = 2048, seed by seed, two packings at a time on one rank each
+#              N = 2048, seed 1 of every test first, two packings at a time on one rank each
 #   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
 #   finished (and committed) after ~30 min rather than two after ~1 h.
 # The finished packing files are committed every 10 minutes (scripts/commit_reference.sh),
@@ -51,8 +51,8 @@ paper_scale_packings() {
   scripts/commit_reference.sh once
 }
 
-# the protocol tests of config/reference.yaml (N = 2048), one seed of every test after
-# another (seed 1 of each first), two packings at a time on one rank each
+# the protocol tests of config/reference.yaml (N = 2048): seed 1 of every test first, then
+# the other seeds, two packings at a time on one rank each
 protocol_test_packings() {
   local targets=()
   bash scripts/setup_env.sh  # the YAML reader below is the virtual environment's
@@ -77,9 +77,23 @@ PY
   )
   [ -n "$list" ] && mapfile -t targets <<< "$list"
   [ "${#targets[@]}" -gt 0 ] || { echo "reference_study.sh: no protocol test in config/reference.yaml" >&2; exit 2; }
-  ./study.sh "${targets[@]}" --cores 2 "${extra[@]}" --configfile config/reference.yaml \
-    || echo "$(date -u +%FT%TZ) a protocol-test packing failed: see its log under results/reference/logs/packing"
+  # seed 1 of every test in a call of its own, so that each test's first packing can be
+  # read before the rest are made (Snakemake does not keep the order of its targets)
+  local firsts=() rest=() target
+  for target in "${targets[@]}"; do
+    # a finished packing stands (as at N = 16000: an edit of the plugin's sources since
+    # it was made would otherwise remake it)
+    [ -e "$target" ] && continue
+    if [[ "$target" == */seed1.nc ]]; then firsts+=("$target"); else rest+=("$target"); fi
+  done
+  [ "${#firsts[@]}" -gt 0 ] && protocol_test_batch "${firsts[@]}"
+  [ "${#rest[@]}" -gt 0 ] && protocol_test_batch "${rest[@]}"
   scripts/commit_reference.sh once
+}
+
+protocol_test_batch() {
+  ./study.sh "$@" --cores 2 "${extra[@]}" --configfile config/reference.yaml \
+    || echo "$(date -u +%FT%TZ) a protocol-test packing failed: see its log under results/reference/logs/packing"
 }
 
 extra=("$@")
