@@ -10,6 +10,8 @@
 #   N16000-2   switch and frictional_B at N = 16000, seeds alternating
 #   protocol-tests  the tests of the protocol's unstated choices (the conditions with an engine section of their own) at
 #              N = 2048, seed 1 of every test first, two packings at a time on one rank each
+#   A finished packing of the N = 16000 and protocol-test stages stands: Snakemake is not
+#   asked for it again, so --forcerun does not remake it (delete the file instead).
 #   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
 #   finished (and committed) after ~30 min rather than two after ~1 h.
 # The finished packing files are committed every 10 minutes (scripts/commit_reference.sh),
@@ -57,8 +59,8 @@ protocol_test_packings() {
   local targets=()
   bash scripts/setup_env.sh  # the YAML reader below is the virtual environment's
   # the tests: the conditions with an engine section of their own, each with the sizes and
-  # samples config/reference.yaml gives it; each packing's path at its largest N, one seed
-  # after another (an assignment, so that a failure of the reader stops the script)
+  # samples config/reference.yaml gives it; each packing's path at its largest N (an
+  # assignment, so that a failure of the reader stops the script)
   local list
   list=$(.venv/bin/python - <<'PY'
 import sys
