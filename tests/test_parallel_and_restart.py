@@ -129,6 +129,80 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
         assert np.array_equal(ds[name].values, reference[name].values), name
 
 
+
+class _SessionEnded(Exception):
+    """Stands in for the end of a session: the run stops right after a checkpoint."""
+
+
+def test_a_run_stopped_in_its_final_relaxation_goes_on_with_its_next_round(tmp_path, monkeypatch, capsys):
+    """A checkpoint is written after every unsettled round of the final relaxation: a run
+    stopped there resumes with the next round (not from its last compression cycle, which
+    would repeat the rounds done), and gives the packing of an uninterrupted run, bit for
+    bit (each round starts at rest, from the state the exact check stopped)."""
+    from engine.simulate import make_packing, parameters_from_args
+
+    # rounds of one time unit: this packing's final relaxation takes several
+    params = parameters_from_args(TESTS / "fast_engine.yaml", ["max_relaxation_time=1.0"])
+    straight = tmp_path / "straight.nc"
+    make_packing(params, 64, 2, straight, checkpoint_dir=tmp_path / "ckpt_straight", verbose=False)
+    reference = read_packing(straight)
+    kinds = list(reference["trace_kind"].values)
+    assert kinds[-3:] == ["final"] * 3  # at least two unsettled rounds before the one that settled
+
+    write = Checkpoint.write
+    rounds_written = []
+
+    def write_then_stop(self, lmp, progress, before_stage=None):
+        write(self, lmp, progress, before_stage)
+        if progress["final_rounds"]:
+            rounds_written.append(len(progress["final_rounds"]))
+            if len(progress["final_rounds"]) == 2:
+                raise _SessionEnded
+
+    out, ckpt = tmp_path / "resumed.nc", tmp_path / "ckpt"
+    monkeypatch.setattr(Checkpoint, "write", write_then_stop)
+    with pytest.raises(_SessionEnded):
+        make_packing(params, 64, 2, out, checkpoint_dir=ckpt, verbose=False)
+    monkeypatch.undo()
+    assert rounds_written == [1, 2] and not out.exists()
+    saved = json.loads((ckpt / "protocol.json").read_text())["progress"]
+    assert saved["final_monitor_target"] > 0 and saved["trace"][-1]["kind"] == "final"
+
+    capsys.readouterr()
+    make_packing(params, 64, 2, out, checkpoint_dir=ckpt, verbose=True)
+    assert "in its final relaxation after 2 round(s)" in capsys.readouterr().out
+    assert not ckpt.exists()
+    resumed = read_packing(out)
+    assert list(resumed["trace_kind"].values) == kinds  # no round repeated, none skipped
+    for name in ("position", "force", "tangential_displacement", "net_force", "trace_md_steps", "trace_residual",
+                 "trace_timestep"):
+        assert np.array_equal(resumed[name].values, reference[name].values), name
+    assert resumed.attrs["md_steps"] == reference.attrs["md_steps"]
+
+
+def test_a_final_relaxation_that_ends_leaves_no_rounds_for_the_next_checkpoint(monkeypatch):
+    """Settled or given up, the final relaxation clears its rounds from the progress: the
+    next checkpoint, of a compression cycle, must not resume into it.  It starts from the
+    rounds the progress holds (a resumed run's)."""
+    from engine.protocol import JammingProtocol
+    from engine.simulate import parameters_from_args
+
+    params = parameters_from_args(TESTS / "fast_engine.yaml", [])
+    lmp = start_lammps()
+    try:
+        protocol = JammingProtocol(params, 16, 1, lmp, verbose=False)
+        protocol.progress.final_rounds, protocol.progress.final_monitor_target = [[2.5, 1e-3], [5.0, 4e-4]], 3e-10
+        calls = []
+        monkeypatch.setattr(protocol, "_final_rounds", lambda *args: calls.append(args))
+        assert protocol._relax_to_equilibrium() is None
+        assert calls == [([(2.5, 1e-3), (5.0, 4e-4)], 5.0, 3e-10)]
+        assert protocol.progress.final_rounds == [] and protocol.progress.final_monitor_target == 0.0
+        calls.clear()
+        assert protocol._relax_to_equilibrium() is None  # a fresh one: no rounds, the first target
+        assert calls == [([], 0.0, 0.3 * params.final_force_tolerance)]
+    finally:
+        lmp.close()
+
 def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
     """Rebuilding the neighbour list (and sorting atoms) every step changes nothing."""
     def run(every_step: bool):

@@ -11,6 +11,7 @@ from analysis.packing_checks import accepted_stages, packing_problems, stale_rol
 from cf_checks import assert_cf_units
 from engine.cell import PeriodicCell
 from engine.code_digest import engine_code_digest
+from engine.progress import Progress
 from engine.simulate import make_packing, parameters_from_args
 from engine_helpers import contact_force_components
 from formats.packing import read_packing, read_structure, read_trace
@@ -523,11 +524,17 @@ def test_the_protocol_gives_up_a_creeping_final_relaxation_after_three_rounds(mo
     monkeypatch.setattr(protocol, "_record", lambda *args: None, raising=False)
     monkeypatch.setattr(protocol, "_within_target", lambda reading: True, raising=False)
     monkeypatch.setattr(protocol, "_count_wall_time", lambda: None, raising=False)
-    protocol.progress = type("P", (), {"mu_now": 1.0})()
+    checkpoints = []  # the rounds recorded at each checkpoint
+    monkeypatch.setattr(protocol, "_write_checkpoint",
+                        lambda: checkpoints.append([r for _, r in protocol.progress.final_rounds]), raising=False)
+    protocol.progress = Progress(mu_now=1.0)
     protocol.lmp = None
     monkeypatch.setattr(protocol_module, "measure_static_packing", lambda lmp, law: Static(next(residuals)))
     assert protocol._relax_to_equilibrium() is None
     assert calls == [50.0, 50.0, 50.0]
+    # a checkpoint after each round that goes on, none after the one that gives up
+    assert checkpoints == [[2.62e-6], [2.62e-6, 2.62e-6 * 0.92]]
+    assert protocol.progress.final_rounds == []
     assert protocol._final_failure.startswith("gave up after 150 of max_final_relaxation_time = 500")
     assert "2.62e-06, 2.41e-06, 2.22e-06" in protocol._final_failure
 

@@ -1,9 +1,9 @@
 """Checkpoints of the jamming protocol: a LAMMPS restart file, a JSON file of the
 protocol's progress, and the snapshot of the state before the last stage (so that a
 resumed run can still undo that stage), written together after each accepted cycle
-(rank 0 renames them into place, the progress last, so a checkpoint is whole or
-absent).  A run resumes a checkpoint only if it was written for the same parameters
-(the fingerprint)."""
+and after each unsettled round of a final relaxation (rank 0 renames them into place,
+the progress last, so a checkpoint is whole or absent).  A run resumes a checkpoint
+only if it was written for the same parameters (the fingerprint)."""
 
 from __future__ import annotations
 

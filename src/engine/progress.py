@@ -1,6 +1,6 @@
 """The jamming protocol's progress (plain data, checkpointed as JSON after each accepted
-cycle), and what is derived from it: the packing result assembled at the end, and the
-time guide of the progress log."""
+cycle and each unsettled round of a final relaxation), and what is derived from it: the
+packing result assembled at the end, and the time guide of the progress log."""
 
 from __future__ import annotations
 
@@ -16,7 +16,8 @@ FRICTIONLESS_JAMMING = 0.84  # phi_J of bidisperse disks (O'Hern et al. 2003): a
 
 @dataclass
 class Progress:
-    """The protocol's progress, checkpointed after each accepted cycle (JSON)."""
+    """The protocol's progress, checkpointed after each accepted cycle and each unsettled
+    round of a final relaxation (JSON)."""
 
     cycle: int = 0
     md_steps: int = 0
@@ -39,6 +40,11 @@ class Progress:
     # engine.code_digest of each process that worked on the run, in order (a resume by other
     # code adds its own; "not recorded" for a part done before the digest existed)
     code_digests: list = field(default_factory=list)
+    # the final relaxation in progress, if any: [time relaxed, exact residual] after each of its
+    # unsettled rounds, and the monitor's residual target for its next round (so that a resume
+    # goes on from its last round instead of starting it again); empty and 0 where none is
+    final_rounds: list = field(default_factory=list)
+    final_monitor_target: float = 0.0
 
 
 def time_guide(log_strain: float, packing_fraction: float, elapsed: float) -> str:

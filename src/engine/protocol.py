@@ -30,8 +30,9 @@ The disk centres are saved at the first kept state at or above each of
 ``structure_packing_fractions`` (the dilute phase, for its structure factor).
 
 Every stage is a row of the protocol trace written to the packing file.  After every
-accepted cycle a checkpoint is written; a run started again with the same parameters
-resumes from it.
+accepted cycle, and after every round of a final relaxation that did not settle, a
+checkpoint is written; a run started again with the same parameters resumes from it (in
+the final relaxation, with its next round).
 """
 
 from __future__ import annotations
@@ -198,7 +199,9 @@ class JammingProtocol:
         system.define_monitors(self.lmp, p.global_damping, p.compression_spin_damping())
         self._remember_radii(system.read_state(self.lmp).radii)
         if self.verbose:
-            log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps})",
+            within = (f", in its final relaxation after {len(self.progress.final_rounds)} round(s)"
+                      if self.progress.final_rounds else "")
+            log(f"resumed from checkpoint at cycle {self.progress.cycle} (MD step {self.progress.md_steps}){within}",
                 self.rank)
 
     # ----- readings and running ---------------------------------------------------
@@ -456,12 +459,15 @@ class JammingProtocol:
         reading = self._read()
         self._save_structure(reading)  # fractions at or below the start
         fixed = self.params.relaxation == "fixed"
+        # a checkpoint written between the rounds of a final relaxation goes on with it
+        in_final = bool(self.progress.final_rounds)
         while True:
             # within the target window the final relaxation decides (a relaxed state there
             # may still creep; it has up to max_final_relaxation_time to settle, less if its
             # residual's decay shows it cannot: final_relaxation_is_hopeless)
-            while self._before_switch() or self._stage_pending or not self._within_target(reading):
+            while not in_final and (self._before_switch() or self._stage_pending or not self._within_target(reading)):
                 reading = self._next_cycle(reading, fixed)
+            in_final = False
             result = self._finish()
             if result is not None:
                 return result
@@ -529,13 +535,27 @@ class JammingProtocol:
         return packing_result(state, self.progress, system.lammps_version(self.lmp), system.input_deck(self.lmp))
 
     def _relax_to_equilibrium(self) -> PackingResult | None:
+        """Rounds of relaxation, each ended by the exact check, until it passes (the packing)
+        or cannot (None, ``_final_failure`` says why); a resumed run goes on from the rounds
+        its checkpoint recorded."""
         p = self.params
         tolerance = p.final_force_tolerance
         # the monitor's residual estimates the mean contact force from the virial; aim
         # below the tolerance so that the exact check passes at the first try
-        monitor_target = 0.3 * tolerance
-        spent = 0.0
-        rounds: list[tuple[float, float]] = []  # (time spent, exact residual) after each round
+        monitor_target = self.progress.final_monitor_target or 0.3 * tolerance
+        # (time spent, exact residual) after each unsettled round
+        rounds: list[tuple[float, float]] = [(float(t), float(r)) for t, r in self.progress.final_rounds]
+        spent = rounds[-1][0] if rounds else 0.0
+        try:
+            return self._final_rounds(rounds, spent, monitor_target)
+        finally:
+            # settled or given up: the next checkpoint is of a compression cycle
+            self.progress.final_rounds, self.progress.final_monitor_target = [], 0.0
+
+    def _final_rounds(self, rounds: list[tuple[float, float]], spent: float,
+                      monitor_target: float) -> PackingResult | None:
+        p = self.params
+        tolerance = p.final_force_tolerance
         while True:
             # rounds of at most max_relaxation_time, each ended by the exact check (which
             # also stops every grain): a monitor that cannot reach its target (a residual
@@ -574,3 +594,7 @@ class JammingProtocol:
                 return None
             if monitor_settled:  # the monitor met its target but the exact residual did not
                 monitor_target *= 0.3
+            # the state is at rest (the exact check stopped it): a resume starts the next round here
+            self.progress.final_rounds = [list(row) for row in rounds]
+            self.progress.final_monitor_target = monitor_target
+            self._write_checkpoint()
