@@ -137,14 +137,16 @@ class _SessionEnded(Exception):
 def test_a_run_stopped_in_its_final_relaxation_goes_on_with_its_next_round(tmp_path, monkeypatch, capsys):
     """A checkpoint is written after every unsettled round of the final relaxation: a run
     stopped there resumes with the next round (not from its last compression cycle, which
-    would repeat the rounds done), and gives the packing of an uninterrupted run, bit for
-    bit (each round starts at rest, from the state the exact check stopped)."""
+    would repeat the rounds done), with the rounds, time and monitor target it had, and
+    gives the packing of a run that wrote no checkpoint at all, bit for bit (each round
+    starts at rest, from the state the exact check stopped)."""
+    from engine.protocol import JammingProtocol
     from engine.simulate import make_packing, parameters_from_args
 
     # rounds of one time unit: this packing's final relaxation takes several
     params = parameters_from_args(TESTS / "fast_engine.yaml", ["max_relaxation_time=1.0"])
     straight = tmp_path / "straight.nc"
-    make_packing(params, 64, 2, straight, checkpoint_dir=tmp_path / "ckpt_straight", verbose=False)
+    make_packing(params, 64, 2, straight, checkpoint_dir=None, verbose=False)
     reference = read_packing(straight)
     kinds = list(reference["trace_kind"].values)
     assert kinds[-3:] == ["final"] * 3  # at least two unsettled rounds before the one that settled
@@ -169,8 +171,17 @@ def test_a_run_stopped_in_its_final_relaxation_goes_on_with_its_next_round(tmp_p
     assert saved["final_monitor_target"] > 0 and saved["trace"][-1]["kind"] == "final"
 
     capsys.readouterr()
+    final_rounds, went_on_with = JammingProtocol._final_rounds, []
+
+    def spy(self, rounds, spent, monitor_target):
+        went_on_with.append((list(rounds), spent, monitor_target))
+        return final_rounds(self, rounds, spent, monitor_target)
+
+    monkeypatch.setattr(JammingProtocol, "_final_rounds", spy)
     make_packing(params, 64, 2, out, checkpoint_dir=ckpt, verbose=True)
     assert "in its final relaxation after 2 round(s)" in capsys.readouterr().out
+    rounds = [tuple(row) for row in saved["final_rounds"]]
+    assert went_on_with[0] == (rounds, rounds[-1][0], saved["final_monitor_target"]) and rounds[-1][0] >= 2.0
     assert not ckpt.exists()
     resumed = read_packing(out)
     assert list(resumed["trace_kind"].values) == kinds  # no round repeated, none skipped
@@ -178,6 +189,46 @@ def test_a_run_stopped_in_its_final_relaxation_goes_on_with_its_next_round(tmp_p
                  "trace_timestep"):
         assert np.array_equal(resumed[name].values, reference[name].values), name
     assert resumed.attrs["md_steps"] == reference.attrs["md_steps"]
+
+
+def test_a_run_resumed_in_its_final_relaxation_goes_on_with_it_wherever_its_pressure_reads(monkeypatch):
+    """The run loop takes a resumed final relaxation straight back to its rounds: the
+    reading of the state restored at rest (its contacts' damping forces gone) is not asked
+    again whether it lies in the target window, which the round before it answered."""
+    import engine.protocol as protocol_module
+    from engine.protocol import JammingProtocol
+    from engine.simulate import parameters_from_args
+
+    protocol = JammingProtocol.__new__(JammingProtocol)
+    protocol.params, protocol.checkpoint, protocol.lmp = parameters_from_args(TESTS / "fast_engine.yaml", []), None, None
+    protocol._stage_pending = False
+    protocol.progress = type("P", (), {"final_rounds": [[1.0, 1e-6]], "switched": True})()
+    for name, stand_in in {"_build": lambda: None, "_read": lambda: None, "_save_structure": lambda reading: None,
+                           "_within_target": lambda reading: False, "_finish": lambda: "packing"}.items():
+        monkeypatch.setattr(protocol, name, stand_in, raising=False)
+
+    def no_cycle(reading, fixed):
+        raise AssertionError("a compression cycle before the resumed final relaxation")
+
+    monkeypatch.setattr(protocol, "_next_cycle", no_cycle, raising=False)
+    monkeypatch.setattr(protocol_module.system, "refresh", lambda lmp: None)
+    assert protocol.run() == "packing"
+
+
+def test_a_checkpoint_of_newer_code_is_refused_by_name(tmp_path):
+    """Progress this code does not know (a field added later) is refused with a message
+    naming it, not a traceback from deep in the resume."""
+    from engine.checkpoint import CheckpointError
+
+    checkpoint = Checkpoint(tmp_path, "fingerprint", rank=0)
+    checkpoint.restart_file.write_bytes(b"")
+    checkpoint.progress_file.write_text(json.dumps({"fingerprint": "fingerprint", "before_stage": None,
+                                                    "progress": {"cycle": 3, "a_later_field": 1}}))
+    with pytest.raises(CheckpointError, match=r"does not know \(a_later_field\): it was written by newer code"):
+        checkpoint.load()
+    checkpoint.progress_file.write_text(json.dumps({"fingerprint": "fingerprint", "before_stage": None,
+                                                    "progress": {"cycle": 3}}))
+    assert checkpoint.load() == ({"cycle": 3}, None)  # an older checkpoint's fields: the rest take defaults
 
 
 def test_a_final_relaxation_that_ends_leaves_no_rounds_for_the_next_checkpoint(monkeypatch):

@@ -18,6 +18,7 @@ import numpy as np
 
 from .lammps_system import write_restart
 from .params import without_neutral_later
+from .progress import Progress
 from .state import Snapshot
 
 
@@ -59,6 +60,11 @@ class Checkpoint:
         if saved.get("fingerprint") != self.fingerprint:
             raise CheckpointError(f"checkpoint in {self.folder} was written for other parameters; "
                                   "remove it to start again")
+        unknown = sorted(set(saved["progress"]) - {f.name for f in fields(Progress)})
+        if unknown:  # written by newer engine code, whose progress this code cannot carry on
+            raise CheckpointError(f"checkpoint in {self.folder} records progress this engine code does not know "
+                                  f"({', '.join(unknown)}): it was written by newer code; resume it with that code, "
+                                  "or remove it to start again")
         before = None
         if saved.get("before_stage") and self.before_stage_file.exists():
             with np.load(self.before_stage_file) as arrays:
