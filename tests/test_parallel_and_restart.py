@@ -129,7 +129,6 @@ def test_killed_protocol_resumes_from_its_checkpoint(tmp_path):
         assert np.array_equal(ds[name].values, reference[name].values), name
 
 
-
 class _SessionEnded(Exception):
     """Stands in for the end of a session: the run stops right after a checkpoint."""
 
@@ -173,15 +172,15 @@ def test_a_run_stopped_in_its_final_relaxation_goes_on_with_its_next_round(tmp_p
     capsys.readouterr()
     final_rounds, went_on_with = JammingProtocol._final_rounds, []
 
-    def spy(self, rounds, spent, monitor_target):
-        went_on_with.append((list(rounds), spent, monitor_target))
-        return final_rounds(self, rounds, spent, monitor_target)
+    def spy(self, rounds, monitor_target):
+        went_on_with.append((list(rounds), monitor_target))
+        return final_rounds(self, rounds, monitor_target)
 
     monkeypatch.setattr(JammingProtocol, "_final_rounds", spy)
     make_packing(params, 64, 2, out, checkpoint_dir=ckpt, verbose=True)
     assert "in its final relaxation after 2 round(s)" in capsys.readouterr().out
     rounds = [tuple(row) for row in saved["final_rounds"]]
-    assert went_on_with[0] == (rounds, rounds[-1][0], saved["final_monitor_target"]) and rounds[-1][0] >= 2.0
+    assert went_on_with[0] == (rounds, saved["final_monitor_target"]) and rounds[-1][0] >= 2.0
     assert not ckpt.exists()
     resumed = read_packing(out)
     assert list(resumed["trace_kind"].values) == kinds  # no round repeated, none skipped
@@ -246,13 +245,14 @@ def test_a_final_relaxation_that_ends_leaves_no_rounds_for_the_next_checkpoint(m
         calls = []
         monkeypatch.setattr(protocol, "_final_rounds", lambda *args: calls.append(args))
         assert protocol._relax_to_equilibrium() is None
-        assert calls == [([(2.5, 1e-3), (5.0, 4e-4)], 5.0, 3e-10)]
+        assert calls == [([(2.5, 1e-3), (5.0, 4e-4)], 3e-10)]
         assert protocol.progress.final_rounds == [] and protocol.progress.final_monitor_target == 0.0
         calls.clear()
         assert protocol._relax_to_equilibrium() is None  # a fresh one: no rounds, the first target
-        assert calls == [([], 0.0, 0.3 * params.final_force_tolerance)]
+        assert calls == [([], 0.3 * params.final_force_tolerance)]
     finally:
         lmp.close()
+
 
 def test_history_survives_neighbour_list_rebuilds_and_atom_sorting():
     """Rebuilding the neighbour list (and sorting atoms) every step changes nothing."""

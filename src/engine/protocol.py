@@ -545,17 +545,16 @@ class JammingProtocol:
         monitor_target = self.progress.final_monitor_target or 0.3 * tolerance
         # (time spent, exact residual) after each unsettled round
         rounds: list[tuple[float, float]] = [(float(t), float(r)) for t, r in self.progress.final_rounds]
-        spent = rounds[-1][0] if rounds else 0.0
         try:
-            return self._final_rounds(rounds, spent, monitor_target)
+            return self._final_rounds(rounds, monitor_target)
         finally:
             # settled or given up: the next checkpoint is of a compression cycle
             self.progress.final_rounds, self.progress.final_monitor_target = [], 0.0
 
-    def _final_rounds(self, rounds: list[tuple[float, float]], spent: float,
-                      monitor_target: float) -> PackingResult | None:
+    def _final_rounds(self, rounds: list[tuple[float, float]], monitor_target: float) -> PackingResult | None:
         p = self.params
         tolerance = p.final_force_tolerance
+        spent = rounds[-1][0] if rounds else 0.0  # the time relaxed before the next round
         while True:
             # rounds of at most max_relaxation_time, each ended by the exact check (which
             # also stops every grain): a monitor that cannot reach its target (a residual
