@@ -7,7 +7,8 @@
 # N = 16000 timing's table (paper_scale.csv, kept as a record, not restored), when those
 # benchmarks run beside it.  Packing files are written under a hidden temporary name
 # and renamed when complete, so only finished ones match seed*.nc; a record is written
-# after its spectrum, so a record present means both are complete.
+# after its spectrum, so a record present means both are complete.  The copy of a finished
+# packing's checkpoint in flight (scripts/in_flight_checkpoints.py) is removed with it.
 #     nohup scripts/commit_reference.sh 600 > reference_commits.log 2>&1 &
 #     scripts/commit_reference.sh once          # one pass, then exit
 set -euo pipefail
@@ -37,7 +38,11 @@ while true; do
   fi
   # new and changed files only: a packing that Snakemake removed to remake it is never
   # committed as deleted
-  git add --ignore-removal -- "$pattern" "$copies" 2>/dev/null || true
+  git add --ignore-removal -- "$pattern" 2>/dev/null || true
+  # apart: a path that does not exist fails the whole of a git add
+  if [ -d "$copies" ]; then git add --ignore-removal -- "$copies"; fi
+  # a finished packing's copy of its checkpoint in flight goes with it (staged for removal)
+  python3 scripts/in_flight_checkpoints.py prune || true
   if ! git diff --cached --quiet -- results/reference; then
     count=$(git diff --cached --name-only -- results/reference | wc -l)
     # a commit made by hand at the same moment holds the index lock: try again next round

@@ -15,7 +15,8 @@
 #   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
 #   finished (and committed) after ~30 min rather than two after ~1 h.
 # The finished packing files are committed every 10 minutes (scripts/commit_reference.sh),
-# so that a lost work tree loses only the packings in flight; when the whole study is
+# so that a lost work tree loses only the packings in flight, and those only back to their
+# last copy committed by scripts/in_flight_checkpoints.py save; when the whole study is
 # complete, its ensembles, structure files, tables and figures are committed with them.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -30,6 +31,9 @@ esac
 if ! pgrep -f "bin/snakemake|-m snakemake" > /dev/null; then
   ./study.sh --unlock --configfile config/reference.yaml > /dev/null
 fi
+# a packing in flight when an earlier session's work tree was lost comes back from its
+# committed copy (scripts/in_flight_checkpoints.py save, at the end of a session)
+python3 scripts/in_flight_checkpoints.py restore
 scripts/commit_reference.sh 600 &
 committer=$!
 trap 'kill "$committer" 2>/dev/null || true' EXIT
