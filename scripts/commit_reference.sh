@@ -7,8 +7,8 @@
 # N = 16000 timing's table (paper_scale.csv, kept as a record, not restored), when those
 # benchmarks run beside it.  Packing files are written under a hidden temporary name
 # and renamed when complete, so only finished ones match seed*.nc; a record is written
-# after its spectrum, so a record present means both are complete.  The copy of a finished
-# packing's checkpoint in flight (scripts/in_flight_checkpoints.py) is removed with it.
+# after its spectrum, so a record present means both are complete.  The copy of a packing's
+# checkpoint in flight (scripts/in_flight_checkpoints.py) is removed once the packing is committed.
 #     nohup scripts/commit_reference.sh 600 > reference_commits.log 2>&1 &
 #     scripts/commit_reference.sh once          # one pass, then exit
 set -euo pipefail
@@ -40,13 +40,16 @@ while true; do
   # committed as deleted
   git add --ignore-removal -- "$pattern" 2>/dev/null || true
   # apart: a path that does not exist fails the whole of a git add
-  if [ -d "$copies" ]; then git add --ignore-removal -- "$copies"; fi
-  # a finished packing's copy of its checkpoint in flight goes with it (staged for removal)
+  if [ -d "$copies" ]; then git add --ignore-removal -- "$copies" || true; fi
+  # the copy of a committed packing's checkpoint in flight is staged for removal
   python3 scripts/in_flight_checkpoints.py prune || true
-  if ! git diff --cached --quiet -- results/reference; then
-    count=$(git diff --cached --name-only -- results/reference | wc -l)
+  # what is staged, and only that: a tracked file missing from the work tree (a packing
+  # Snakemake removed to remake it) is not committed as deleted
+  mapfile -t staged < <(git diff --cached --name-only -- results/reference)
+  if [ "${#staged[@]}" -gt 0 ]; then
+    count=${#staged[@]}
     # a commit made by hand at the same moment holds the index lock: try again next round
-    if git commit -q -m "Reference study: ${count} finished file(s)" -- results/reference; then
+    if git commit -q -m "Reference study: ${count} finished file(s)" -- "${staged[@]}"; then
       echo "$(date -u +%FT%TZ) committed ${count} file(s)"
     else
       echo "$(date -u +%FT%TZ) commit failed (index busy?); next round"

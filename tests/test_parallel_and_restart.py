@@ -421,3 +421,80 @@ def test_a_rank_that_fails_alone_ends_the_run(tmp_path):
     run = simulate_on_two_ranks(out, FAILING_ON_RANK_ZERO, timeout=120)
     assert run.returncode != 0 and "rank 0 fails here (test)" in run.stderr
     assert not out.exists()
+
+
+def test_a_checkpoint_write_stopped_at_any_point_leaves_the_one_before_whole(tmp_path, monkeypatch):
+    """Each write is a generation of its own, named by the progress file that is renamed into
+    place last: a write stopped after its restart file (or its snapshot) is in place still
+    leaves the previous checkpoint, whose restart reads back bit for bit."""
+    import engine.checkpoint as checkpoint_module
+
+    lmp = lammps_with(random_overlapping_state(8), law("A"), timestep=1e-5)
+    lmp.command("run 10")
+    first = take_snapshot(lmp)
+    checkpoint = Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0)
+    checkpoint.write(lmp, {"cycle": 1}, (first, {"cycle": 0}))
+    lmp.command("run 10")
+    real_replace = os.replace
+
+    for stopped_after in ("state-2.restart", "before_stage-2.npz"):
+        def replace_then_stop(src, dst, _name=stopped_after):
+            real_replace(src, dst)
+            if Path(dst).name == _name:
+                raise KeyboardInterrupt  # the run is killed here
+        monkeypatch.setattr(checkpoint_module.os, "replace", replace_then_stop)
+        writer = Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0)
+        writer.load()
+        with pytest.raises(KeyboardInterrupt):
+            writer.write(lmp, {"cycle": 2}, (take_snapshot(lmp), {"cycle": 1}))
+        monkeypatch.setattr(checkpoint_module.os, "replace", real_replace)
+
+        reader = Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0)
+        progress, (snapshot, before) = reader.load()
+        assert progress == {"cycle": 1} and before == {"cycle": 0}
+        assert reader.restart_file.name == "state-1.restart" and reader.generation == 1
+        assert np.array_equal(snapshot.positions, first.positions)
+    lmp.close()
+
+    lmp = start_lammps()
+    restore_system(lmp, reader.restart_file, law("A"), TEST_CHECKS, 1e-5)
+    assert np.array_equal(read_state(lmp).positions[:, :2], first.positions[:, :2])
+    # the next whole write replaces the generation before, and leaves no other file behind
+    reader.write(lmp, {"cycle": 2})
+    lmp.close()
+    assert sorted(p.name for p in (tmp_path / "ckpt").iterdir()) == ["protocol.json", "state-2.restart"]
+    assert Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0).load() == ({"cycle": 2}, None)
+
+
+def test_a_checkpoint_of_earlier_code_is_resumed_and_its_files_replaced(tmp_path):
+    """Earlier code wrote fixed names (state.restart, before_stage.npz) and no names in the
+    progress: such a checkpoint loads, and the next write leaves only the new generation."""
+    lmp = lammps_with(random_overlapping_state(9), law("A"), timestep=1e-5)
+    lmp.command("run 10")
+    snapshot = take_snapshot(lmp)
+    folder = tmp_path / "ckpt"
+    folder.mkdir()
+    lmp.command(f"write_restart {folder / 'state.restart'}")
+    np.savez(folder / "before_stage.npz", **{name: np.asarray(getattr(snapshot, name))
+                                             for name in snapshot.__dataclass_fields__})
+    (folder / "protocol.json").write_text(json.dumps({"fingerprint": "f", "progress": {"cycle": 4},
+                                                      "before_stage": {"cycle": 3}}))
+    checkpoint = Checkpoint(folder, "f", rank=0)
+    progress, (loaded, before) = checkpoint.load()
+    assert progress == {"cycle": 4} and before == {"cycle": 3} and checkpoint.restart_file.name == "state.restart"
+    assert np.array_equal(loaded.positions, snapshot.positions)
+    checkpoint.write(lmp, {"cycle": 5}, (snapshot, {"cycle": 4}))
+    lmp.close()
+    assert sorted(p.name for p in folder.iterdir()) == ["before_stage-1.npz", "protocol.json", "state-1.restart"]
+
+
+def test_a_checkpoint_missing_a_file_it_names_is_refused_by_name(tmp_path):
+    from engine.checkpoint import CheckpointError
+
+    lmp = lammps_with(random_overlapping_state(10), law("A"), timestep=1e-5)
+    checkpoint = Checkpoint(tmp_path / "ckpt", "f", rank=0)
+    checkpoint.write(lmp, {"cycle": 1})
+    lmp.close()
+    (tmp_path / "ckpt" / "state-1.restart").unlink()
+    with pytest.raises(CheckpointError, match=r"names state-1.restart, which is missing"):
+        Checkpoint(tmp_path / "ckpt", "f", rank=0).load()
