@@ -425,8 +425,10 @@ def test_a_rank_that_fails_alone_ends_the_run(tmp_path):
 
 def test_a_checkpoint_write_stopped_at_any_point_leaves_the_one_before_whole(tmp_path, monkeypatch):
     """Each write is a generation of its own, named by the progress file that is renamed into
-    place last: a write stopped after its restart file (or its snapshot) is in place still
-    leaves the previous checkpoint, whose restart reads back bit for bit."""
+    place last: a write stopped after its restart file (or its snapshot) is in place, or just
+    before its progress file is, still leaves the previous checkpoint, whose restart reads
+    back bit for bit; one stopped after its progress file is in place (before the previous
+    generation is removed) leaves the new one."""
     import engine.checkpoint as checkpoint_module
 
     lmp = lammps_with(random_overlapping_state(8), law("A"), timestep=1e-5)
@@ -437,12 +439,17 @@ def test_a_checkpoint_write_stopped_at_any_point_leaves_the_one_before_whole(tmp
     lmp.command("run 10")
     real_replace = os.replace
 
-    for stopped_after in ("state-2.restart", "before_stage-2.npz"):
-        def replace_then_stop(src, dst, _name=stopped_after):
-            real_replace(src, dst)
-            if Path(dst).name == _name:
+    def stop_at(name: str, before: bool):
+        def replace_then_stop(src, dst):
+            if Path(dst).name == name and before:
                 raise KeyboardInterrupt  # the run is killed here
-        monkeypatch.setattr(checkpoint_module.os, "replace", replace_then_stop)
+            real_replace(src, dst)
+            if Path(dst).name == name:
+                raise KeyboardInterrupt
+        return replace_then_stop
+
+    for name, before in (("state-2.restart", False), ("before_stage-2.npz", False), ("protocol.json", True)):
+        monkeypatch.setattr(checkpoint_module.os, "replace", stop_at(name, before))
         writer = Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0)
         writer.load()
         with pytest.raises(KeyboardInterrupt):
@@ -461,9 +468,16 @@ def test_a_checkpoint_write_stopped_at_any_point_leaves_the_one_before_whole(tmp
     assert np.array_equal(read_state(lmp).positions[:, :2], first.positions[:, :2])
     # the next whole write replaces the generation before, and leaves no other file behind
     reader.write(lmp, {"cycle": 2})
-    lmp.close()
     assert sorted(p.name for p in (tmp_path / "ckpt").iterdir()) == ["protocol.json", "state-2.restart"]
     assert Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0).load() == ({"cycle": 2}, None)
+    # stopped once its progress file is in place: the new generation stands
+    monkeypatch.setattr(checkpoint_module.os, "replace", stop_at("protocol.json", before=False))
+    with pytest.raises(KeyboardInterrupt):
+        reader.write(lmp, {"cycle": 3})
+    monkeypatch.setattr(checkpoint_module.os, "replace", real_replace)
+    lmp.close()
+    last = Checkpoint(tmp_path / "ckpt", "fingerprint", rank=0)
+    assert last.load() == ({"cycle": 3}, None) and last.restart_file.name == "state-3.restart"
 
 
 def test_a_checkpoint_of_earlier_code_is_resumed_and_its_files_replaced(tmp_path):
