@@ -33,6 +33,11 @@ def test_ensemble_of_normal_fluctuations():
     # independent random contacts: flat C_11 (nu ~ 0) and V_P ~ 1/R^2 (eta ~ 2)
     assert ds.attrs["nu_low"] < 0 < ds.attrs["nu_high"] or abs(ds.attrs["nu"]) < 0.15
     assert ds.attrs["eta"] == pytest.approx(2.0, abs=0.25)
+    # each interval end carries its Monte Carlo error: positive, and far smaller than the interval
+    for name in ("nu", "nu_block", "eta", "eta_grid", "nu_plus_eta_grid", "torque_alpha"):
+        width = ds.attrs[f"{name}_high"] - ds.attrs[f"{name}_low"]
+        for end in ("low", "high"):
+            assert 0 < ds.attrs[f"{name}_{end}_mc"] < 0.2 * width, (name, end)
     assert ds.attrs["n_samples"] == 30 and ds.attrs["mu"] == 1.0
     assert ds["C_radial"].dims == ("a", "b", "kx", "ky")
     assert np.all(ds["V_P_truncation"].values < 0.05)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.stats import norm
 
 from analysis import synthetic
 from analysis.fits import (
@@ -13,6 +14,7 @@ from analysis.fits import (
     grid_model_exponent,
     paired_exponent_difference,
     percentile_interval,
+    quantile_mc_error,
 )
 from analysis.spectrum import hardy_spectrum_nufft
 from analysis.synthetic import gaussian_pressure_spectra
@@ -92,6 +94,23 @@ def test_expanded_tail_gives_the_student_interval_for_a_normal_statistic():
     assert expanded_tail(0.95, 5) < expanded_tail(0.95, 10) < expanded_tail(0.95, 20) < 0.025
     with pytest.raises(ValueError, match="at least 2"):
         expanded_tail(0.95, 1)
+
+
+def test_quantile_mc_error_matches_the_spread_of_the_quantile_over_repeated_draws():
+    """The Monte Carlo error of a bootstrap interval's end, estimated from one set of B
+    draws, against the observed standard deviation of that quantile over 400 independent
+    sets, and against the normal asymptote sqrt(q (1 - q) / B) / phi(z_q) (0.042 at
+    q = 0.025, B = 4000)."""
+    rng = np.random.default_rng(5)
+    q, b = 0.025, 4000
+    sets = rng.normal(size=(400, b))
+    observed = np.quantile(sets, q, axis=1, method="inverted_cdf").std(ddof=1)
+    estimates = np.array([quantile_mc_error(row, q) for row in sets])
+    asymptote = np.sqrt(q * (1 - q) / b) / norm.pdf(norm.ppf(q))
+    assert observed == pytest.approx(asymptote, rel=0.15)
+    assert np.median(estimates) == pytest.approx(observed, rel=0.15)
+    assert quantile_mc_error(rng.normal(size=4 * b), q) < 0.7 * observed  # 4x the draws: half the error
+    assert quantile_mc_error(np.concatenate([np.zeros(90), np.full(10, np.inf)]), 0.95) == np.inf
 
 
 def test_percentile_interval_keeps_open_ends_open():

@@ -45,6 +45,30 @@ def test_exponent_near_is_an_equivalence_test(interval, verdict):
     assert exponent_near(attrs("nu", *interval), "nu", "ν", 1.0, "claim").verdict == verdict
 
 
+def test_an_end_within_its_monte_carlo_error_of_a_threshold_decides_nothing():
+    """N = 16000 model A gave nu_block's upper end 0.4998 against the threshold 0.5, with a
+    Monte Carlo error of 0.004 (its spread over ten bootstrap seeds: 0.496-0.510): the
+    verdict would turn on the resampling's seed.  Undecided then; decided as before where the
+    error is small, or not recorded (an older ensemble file)."""
+    def edge(value, low, high, name="nu_block", low_mc=0.0, high_mc=0.004):
+        return {**attrs(name, value, low, high), f"{name}_low_mc": low_mc, f"{name}_high_mc": high_mc}
+
+    near = exponent_near(edge(0.38, 0.24, 0.4998), "nu_block", "ν_block", 1.0, "claim")
+    assert near.verdict == UNDECIDED and "Monte Carlo" in near.reason and "0.4998" in near.reason
+    assert anomalous_pressure(edge(0.2, -0.1, 0.4998), "A").verdict == UNDECIDED
+    assert anomalous_pressure(edge(0.2, 0.003, 0.4, low_mc=0.004), "A").verdict == UNDECIDED
+    assert exponent_near(edge(0.38, 0.24, 0.4998, high_mc=5e-5), "nu_block", "ν_block", 1.0, "c").verdict == CONTRADICTED
+    assert exponent_near(attrs("nu_block", 0.38, 0.24, 0.4998), "nu_block", "ν_block", 1.0, "c").verdict == CONTRADICTED
+    assert exponent_near(edge(0.38, 0.24, 0.47), "nu_block", "ν_block", 1.0, "c").verdict == CONTRADICTED
+    # a supported equivalence needs both ends clear of their thresholds
+    assert exponent_near(edge(1.0, 0.503, 1.3, low_mc=0.004, high_mc=0.0), "nu_block", "ν", 1.0, "c").verdict == UNDECIDED
+    assert exponent_near(edge(1.0, 0.503, 1.3, low_mc=0.001, high_mc=0.0), "nu_block", "ν", 1.0, "c").verdict == SUPPORTED
+    # a contradiction from the lower end: judged on that end's error alone
+    assert exponent_near(edge(2.0, 1.502, 2.4, low_mc=0.004, high_mc=0.0), "nu_block", "ν", 1.0, "c").verdict == UNDECIDED
+    assert positive_exponent(edge(2.0, 0.001, 3.0, name="torque_alpha", low_mc=0.01), "torque_alpha", "α",
+                             "c").verdict == UNDECIDED
+
+
 def test_every_unpaired_row_is_undecided_below_five_samples():
     few = 4
     assert anomalous_pressure(attrs("nu_block", 1.0, 0.6, 1.4, few), "A").verdict == UNDECIDED

@@ -68,7 +68,15 @@ from formats.spectrum import COMPONENTS, complex_values, net_force_values, read_
 from .cli import increasing_range, refuse, run_and_report, writable_output
 from .correlations import CorrelationMatrices, block_average, correlation_matrices, shell_power
 from .diagnostics import longitudinal_amplitude, pressure_spread_for_eta
-from .fits import Exponent, bootstrap_exponent, expanded_tail, grid_model_exponent, log_slope, percentile_interval
+from .fits import (
+    Exponent,
+    bootstrap_exponent,
+    expanded_tail,
+    grid_model_exponent,
+    interval_mc_errors,
+    log_slope,
+    percentile_interval,
+)
 from .spectrum_file import stale_spectra
 from .transforms import transform_tabulated
 from .variance import GridVarianceModel, combine, pressure_variance
@@ -81,6 +89,7 @@ MIN_RADII_EVALUATED = 4  # config/schema.yaml analysis.radii minimum
 
 def _exponent_attrs(prefix: str, fit: Exponent) -> dict:
     return {prefix: fit.value, f"{prefix}_low": fit.low, f"{prefix}_high": fit.high,
+            f"{prefix}_low_mc": fit.low_mc, f"{prefix}_high_mc": fit.high_mc,
             f"{prefix}_window": list(fit.window), f"{prefix}_points": fit.n_points}
 
 
@@ -101,8 +110,9 @@ def _nu_plus_eta_grid(shell_k, per_shell_11, nu_window, radii, vp_rows, eta_wind
         pick = rng.integers(0, s, s)
         draws.append(both(per_shell_11[pick], vp_rows[pick]))
     low, high = percentile_interval(draws, confidence, s) or (np.nan, np.nan)
+    low_mc, high_mc = interval_mc_errors(draws, confidence, s)
     return {"nu_plus_eta_grid": both(per_shell_11, vp_rows), "nu_plus_eta_grid_low": low,
-            "nu_plus_eta_grid_high": high}
+            "nu_plus_eta_grid_high": high, "nu_plus_eta_grid_low_mc": low_mc, "nu_plus_eta_grid_high_mc": high_mc}
 
 
 def _diagnostics(spectra: list[xr.Dataset], c: CorrelationMatrices, lengths: np.ndarray,
@@ -241,7 +251,8 @@ def ensemble_dataset(spectra: list[xr.Dataset], nu_window: tuple[float, float], 
     attrs["nu_plus_eta"] = fits["nu"].value + fits["eta"].value
     # eta on the grid: 2 - nu_V, the continuum exponent whose V_P, on this grid, is the one measured
     nu_v = fits["nu_variance"]
-    attrs.update(eta_grid=2 - nu_v.value, eta_grid_low=2 - nu_v.high, eta_grid_high=2 - nu_v.low)
+    attrs.update(eta_grid=2 - nu_v.value, eta_grid_low=2 - nu_v.high, eta_grid_high=2 - nu_v.low,
+                 eta_grid_low_mc=nu_v.high_mc, eta_grid_high_mc=nu_v.low_mc)
     attrs.update(_nu_plus_eta_grid(c.shell_k, per_shell[:, 0, 0], nu_window, radii, vp_rows, eta_window,
                                    grid_fit, confidence, resamples))
     attrs["mean_pressure_variance"] = float(vp_rows[:, -1].var())

@@ -37,6 +37,10 @@ class Exponent:
     confidence: float  # e.g. 0.95
     n_points: int  # points in the fit window
     window: tuple[float, float]
+    # Monte Carlo standard errors of the ends, from the finite number of resamples
+    # (quantile_mc_error): how far another draw of the resamples could move them
+    low_mc: float = 0.0
+    high_mc: float = 0.0
 
 
 def log_slope(x: np.ndarray, y: np.ndarray) -> float:
@@ -97,6 +101,32 @@ def percentile_interval(draws: np.ndarray, confidence: float, units: int | None)
     return float(low), float(high)
 
 
+def quantile_mc_error(draws: np.ndarray, q: float) -> float:
+    """The Monte Carlo standard error of the ``q``-quantile of ``draws`` (B bootstrap
+    resamples): half the distance between the order statistics one binomial standard
+    deviation, sqrt(B q (1 - q)), either side of its rank B q.  For a normal
+    statistic it tends to sqrt(q (1 - q) / B) / phi(z_q) standard deviations (0.042 at
+    q = 0.025, B = 4000).  Infinite where a neighbouring draw is infinite; NaN draws are
+    dropped, as in :func:`percentile_interval`."""
+    x = np.sort(np.asarray(draws, dtype=float)[~np.isnan(np.asarray(draws, dtype=float))])
+    b = x.size
+    if b < 2:
+        return float("nan")
+    spread = np.sqrt(b * q * (1 - q))
+    lower = int(np.clip(np.floor(b * q - spread), 0, b - 1))
+    upper = int(np.clip(np.ceil(b * q + spread), 0, b - 1))
+    if not (np.isfinite(x[lower]) and np.isfinite(x[upper])):
+        return float("inf")
+    return float((x[upper] - x[lower]) / 2)
+
+
+def interval_mc_errors(draws: np.ndarray, confidence: float, units: int) -> tuple[float, float]:
+    """The Monte Carlo standard errors of the two ends of :func:`percentile_interval`
+    (expanded, over ``units`` resampled units)."""
+    tail = expanded_tail(confidence, units)
+    return quantile_mc_error(draws, tail), quantile_mc_error(draws, 1 - tail)
+
+
 def bootstrap_draws(x: np.ndarray, per_sample: np.ndarray, statistic: Callable[[np.ndarray], np.ndarray],
                     window: tuple[float, float], sign: float = -1.0, *, resamples: int, seed: int = 0,
                     estimator: Callable[[np.ndarray, np.ndarray], float] | None = None
@@ -130,8 +160,9 @@ def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callabl
     if interval is None:
         raise ValueError("no bootstrap resample gave a positive quantity to fit")
     low, high = interval
+    low_mc, high_mc = interval_mc_errors(draws, confidence, per_sample.shape[0])
     return Exponent(value=value, low=low, high=high, confidence=confidence,
-                    n_points=points, window=(float(window[0]), float(window[1])))
+                    n_points=points, window=(float(window[0]), float(window[1])), low_mc=low_mc, high_mc=high_mc)
 
 
 def paired_exponent_difference(first: tuple[np.ndarray, np.ndarray, tuple[float, float]],

@@ -21,6 +21,10 @@ NOT_YET = "not yet run"  # a claim whose ensembles a study in progress does not 
 SMALLEST_ANOMALY = 0.5
 FEW_PAIRS = 5  # fewer seed pairs leave a percentile bootstrap unreliable (as analysis.ensemble warns)
 FEW_SAMPLES = FEW_PAIRS  # the same for the samples of one ensemble
+# an interval's end closer to a test's threshold than this many of its Monte Carlo standard
+# errors (analysis.fits.quantile_mc_error) decides nothing: another draw of the bootstrap
+# resamples, not the data, could move it to the other side
+EDGE_MC_ERRORS = 2.0
 
 
 @dataclass(frozen=True)
@@ -34,6 +38,21 @@ class Verdict:
 
 def _interval(attrs: dict, name: str) -> tuple[float, float, float]:
     return float(attrs[name]), float(attrs[f"{name}_low"]), float(attrs[f"{name}_high"])
+
+
+def _mc_errors(attrs: dict, name: str) -> tuple[float, float]:
+    """The Monte Carlo standard errors of the interval's ends (0 for an ensemble file
+    written before they were recorded: its ends are then taken as exact)."""
+    return float(attrs.get(f"{name}_low_mc", 0.0)), float(attrs.get(f"{name}_high_mc", 0.0))
+
+
+def _at_edge(end: float, mc_error: float, threshold: float) -> str | None:
+    """The reason an interval's ``end`` decides nothing against ``threshold``, or None:
+    within EDGE_MC_ERRORS of its Monte Carlo standard error ``mc_error``."""
+    if abs(end - threshold) < EDGE_MC_ERRORS * mc_error:
+        return (f"at the edge: the interval's end {end:.4f} lies within {EDGE_MC_ERRORS:g} Monte Carlo standard "
+                f"errors (±{mc_error:.2g}, from the number of bootstrap resamples) of the threshold {threshold:g}")
+    return None
 
 
 def _text(name: str, value: float, low: float, high: float) -> str:
@@ -51,16 +70,19 @@ def _too_few(attrs: dict) -> str | None:
 def anomalous_pressure(attrs: dict, label: str) -> Verdict:
     """nu > 0 for mu = 1 (Sec. IV.B), from the 11, 12, 21, 22 block as the paper fits."""
     value, low, high = _interval(attrs, "nu_block")
+    low_mc, high_mc = _mc_errors(attrs, "nu_block")
     test = f"interval above 0: supported; below {SMALLEST_ANOMALY}: contradicted"
     if few := _too_few(attrs):
         return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
                        UNDECIDED, few)
     if low > 0:
+        edge = _at_edge(low, low_mc, 0.0)
         return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
-                       SUPPORTED, "the interval excludes ν ≤ 0")
+                       UNDECIDED if edge else SUPPORTED, edge or "the interval excludes ν ≤ 0")
     if high < SMALLEST_ANOMALY:
+        edge = _at_edge(high, high_mc, SMALLEST_ANOMALY)
         return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
-                       CONTRADICTED, f"the interval excludes any ν ≥ {SMALLEST_ANOMALY}")
+                       UNDECIDED if edge else CONTRADICTED, edge or f"the interval excludes any ν ≥ {SMALLEST_ANOMALY}")
     return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
                    UNDECIDED, "the interval holds both 0 and anomalous values")
 
@@ -78,10 +100,24 @@ def _equivalence(low: float, high: float, centre: float, margin: float) -> str:
 
 
 def _equivalence_verdict(claim: str, statistic: str, test: str, interval: tuple[float, float], centre: float,
-                         margin: float, reasons: dict[str, str]) -> Verdict:
+                         margin: float, reasons: dict[str, str], mc_errors: tuple[float, float] = (0.0, 0.0)
+                         ) -> Verdict:
     """The verdict of the equivalence test of ``interval`` against centre +- margin
-    (:func:`_equivalence`), with the reason that ``reasons`` gives for its outcome."""
-    outcome = _equivalence(*interval, centre, margin)
+    (:func:`_equivalence`), with the reason that ``reasons`` gives for its outcome;
+    undecided where an end that decides lies at the edge of its threshold (``_at_edge``,
+    ``mc_errors``: the ends' Monte Carlo standard errors)."""
+    low, high = interval
+    outcome = _equivalence(low, high, centre, margin)
+    if outcome == SUPPORTED:
+        deciding = [(low, mc_errors[0], centre - margin), (high, mc_errors[1], centre + margin)]
+    elif outcome == CONTRADICTED:
+        deciding = [(low, mc_errors[0], centre + margin) if low >= centre + margin
+                    else (high, mc_errors[1], centre - margin)]
+    else:
+        deciding = []
+    for end, mc_error, threshold in deciding:
+        if edge := _at_edge(end, mc_error, threshold):
+            return Verdict(claim, statistic, test, UNDECIDED, edge)
     return Verdict(claim, statistic, test, outcome, reasons[outcome])
 
 
@@ -102,7 +138,8 @@ def exponent_near(attrs: dict, name: str, symbol: str, expected: float, claim: s
     return _equivalence_verdict(claim, statistic, test, (low, high), expected, SMALLEST_ANOMALY, {
         SUPPORTED: f"the interval excludes any departure from {expected:g} of {SMALLEST_ANOMALY:g} or more",
         CONTRADICTED: f"the interval excludes every value within {SMALLEST_ANOMALY:g} of {expected:g}",
-        UNDECIDED: f"the interval holds values both within and beyond {SMALLEST_ANOMALY:g} of {expected:g}"})
+        UNDECIDED: f"the interval holds values both within and beyond {SMALLEST_ANOMALY:g} of {expected:g}"},
+        _mc_errors(attrs, name))
 
 
 def positive_exponent(attrs: dict, name: str, symbol: str, claim: str) -> Verdict:
@@ -110,10 +147,15 @@ def positive_exponent(attrs: dict, name: str, symbol: str, claim: str) -> Verdic
     test = "interval above 0: supported; below 0: contradicted"
     if few := _too_few(attrs):
         return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED, few)
+    low_mc, high_mc = _mc_errors(attrs, name)
     if low > 0:
-        return Verdict(claim, _text(symbol, value, low, high), test, SUPPORTED, "the interval excludes α ≤ 0")
+        edge = _at_edge(low, low_mc, 0.0)
+        return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED if edge else SUPPORTED,
+                       edge or "the interval excludes α ≤ 0")
     if high < 0:
-        return Verdict(claim, _text(symbol, value, low, high), test, CONTRADICTED, "the interval excludes α ≥ 0")
+        edge = _at_edge(high, high_mc, 0.0)
+        return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED if edge else CONTRADICTED,
+                       edge or "the interval excludes α ≥ 0")
     return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED, "the interval holds 0")
 
 
