@@ -38,6 +38,9 @@ def test_ensemble_of_normal_fluctuations():
         width = ds.attrs[f"{name}_high"] - ds.attrs[f"{name}_low"]
         for end in ("low", "high"):
             assert 0 < ds.attrs[f"{name}_{end}_mc"] < 0.2 * width, (name, end)
+    # eta_grid = 2 - nu_V: its low end is nu_V's high one, with that end's error
+    assert ds.attrs["eta_grid_low_mc"] == ds.attrs["nu_variance_high_mc"]
+    assert ds.attrs["eta_grid_high_mc"] == ds.attrs["nu_variance_low_mc"]
     assert ds.attrs["n_samples"] == 30 and ds.attrs["mu"] == 1.0
     assert ds["C_radial"].dims == ("a", "b", "kx", "ky")
     assert np.all(ds["V_P_truncation"].values < 0.05)

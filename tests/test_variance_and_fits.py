@@ -12,6 +12,7 @@ from analysis.fits import (
     bootstrap_exponent,
     expanded_tail,
     grid_model_exponent,
+    interval_mc_errors,
     paired_exponent_difference,
     percentile_interval,
     quantile_mc_error,
@@ -111,6 +112,11 @@ def test_quantile_mc_error_matches_the_spread_of_the_quantile_over_repeated_draw
     assert np.median(estimates) == pytest.approx(observed, rel=0.15)
     assert quantile_mc_error(rng.normal(size=4 * b), q) < 0.7 * observed  # 4x the draws: half the error
     assert quantile_mc_error(np.concatenate([np.zeros(90), np.full(10, np.inf)]), 0.95) == np.inf
+    # the interval's ends are the expanded tails' quantiles (8 samples: 0.0057 and 0.9943), not the plain 0.025
+    draws = rng.normal(size=b)
+    tail = expanded_tail(0.95, 8)
+    assert interval_mc_errors(draws, 0.95, 8) == (quantile_mc_error(draws, tail), quantile_mc_error(draws, 1 - tail))
+    assert interval_mc_errors(draws, 0.95, 8)[0] > 1.3 * quantile_mc_error(draws, 0.025)
 
 
 def test_percentile_interval_keeps_open_ends_open():

@@ -67,6 +67,22 @@ def test_an_end_within_its_monte_carlo_error_of_a_threshold_decides_nothing():
     assert exponent_near(edge(2.0, 1.502, 2.4, low_mc=0.004, high_mc=0.0), "nu_block", "ν", 1.0, "c").verdict == UNDECIDED
     assert positive_exponent(edge(2.0, 0.001, 3.0, name="torque_alpha", low_mc=0.01), "torque_alpha", "α",
                              "c").verdict == UNDECIDED
+    assert positive_exponent(edge(-2.0, -3.0, -0.001, name="torque_alpha", high_mc=0.01), "torque_alpha", "α",
+                             "c").verdict == UNDECIDED
+    assert positive_exponent(edge(-2.0, -3.0, -0.1, name="torque_alpha", high_mc=0.01), "torque_alpha", "α",
+                             "c").verdict == CONTRADICTED
+    # an open end (a grid fit at its bound) is never at the edge; an infinite error always is
+    assert exponent_near(edge(2.5, 1.6, np.inf, low_mc=0.004, high_mc=np.inf), "nu_block", "ν", 1.0,
+                         "c").verdict == CONTRADICTED
+    assert exponent_near(edge(2.5, 1.6, 3.0, low_mc=np.inf), "nu_block", "ν", 1.0, "c").verdict == UNDECIDED
+
+
+def test_the_headline_says_when_a_verdict_is_undecided_at_the_edge():
+    from analysis.summary import _headline
+    at_edge = exponent_near({**attrs("nu_block", 0.38, 0.24, 0.4998), "nu_block_high_mc": 0.004},
+                            "nu_block", "ν_block", 1.0, "claim")
+    assert _headline(at_edge) == "**undecided** (at the edge: an end of its interval lies at the threshold, see its row)"
+    assert _headline(anomalous_pressure(attrs("nu_block", 0.3, -0.2, 0.9), "A")) == "**undecided**"
 
 
 def test_every_unpaired_row_is_undecided_below_five_samples():

@@ -435,6 +435,13 @@ def diagnostics_lines(checked: list[tuple[str, xr.Dataset]]) -> list[str]:
     return lines
 
 
+def _headline(verdict: Verdict) -> str:
+    """A verdict for the claims table's first paragraph, in bold; one undecided only because
+    an end lies at its threshold (analysis.verdicts, "at the edge") says so."""
+    edge = " (at the edge: an end of its interval lies at the threshold, see its row)"
+    return f"**{verdict.verdict}**" + (edge if verdict.reason.startswith("at the edge") else "")
+
+
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,
                     structures: dict[str, Path] | None, low_shells: tuple[int, int], resamples: int,
                     packings_csv: Path | None = None,
@@ -475,7 +482,7 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
                               paired_nu_difference(by_role["switch"], frictional, confidence, resamples)
                               if "switch" in by_role else None)
     counts = {v: sum(1 for x in verdicts if x.verdict == v) for v in (SUPPORTED, CONTRADICTED, UNDECIDED, NOT_YET)}
-    excess, size_a, size_b = verdicts[0].verdict, verdicts[2].verdict, verdicts[3].verdict  # paper_verdicts' order
+    excess, size_a, size_b = (_headline(verdicts[i]) for i in (0, 2, 3))  # paper_verdicts' order
     sizes = sorted({int(ds.attrs["n_particles"]) for ds in by_role.values()})
     samples = sorted({int(ds.attrs["n_samples"]) for ds in by_role.values()})
     pct = f"{100 * confidence:.0f}%"
@@ -486,9 +493,9 @@ def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path
         f"{counts[SUPPORTED]} supported, {counts[CONTRADICTED]} contradicted, {counts[UNDECIDED]} undecided"
         + (f", {counts[NOT_YET]} not yet run (their ensembles at this N are not finished)" if counts[NOT_YET] else "")
         + ". "
-        f"The paper's anomaly, C̊₁₁ ~ k^-ν with ν ≈ 1 for μ = 1, is **{size_a}** for model A and "
-        f"**{size_b}** for model B here; a long-wavelength excess of any size (ν > 0, model A) is "
-        f"**{excess}**.",
+        f"The paper's anomaly, C̊₁₁ ~ k^-ν with ν ≈ 1 for μ = 1, is {size_a} for model A and "
+        f"{size_b} for model B here; a long-wavelength excess of any size (ν > 0, model A) is "
+        f"{excess}.",
         "",
         f"Intervals are {pct} bootstrap intervals over samples; how each verdict is decided: docs/verdicts.md. "
         "ν: C̊₁₁(k) ~ k^-ν over the ν window (ν_block: the 11, 12, 21, 22 block, as the paper fits); "
