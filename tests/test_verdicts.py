@@ -81,7 +81,8 @@ def test_the_headline_says_when_a_verdict_is_undecided_at_the_edge():
     from analysis.summary import _headline
     at_edge = exponent_near({**attrs("nu_block", 0.38, 0.24, 0.4998), "nu_block_high_mc": 0.004},
                             "nu_block", "ν_block", 1.0, "claim")
-    assert _headline(at_edge) == "**undecided** (at the edge: an end of its interval lies at the threshold, see its row)"
+    assert _headline(at_edge) == ("**undecided** (at the edge: an end of its interval lies within its Monte Carlo "
+                                  "error of the threshold, see its row)")
     assert _headline(anomalous_pressure(attrs("nu_block", 0.3, -0.2, 0.9), "A")) == "**undecided**"
 
 

@@ -438,7 +438,7 @@ def diagnostics_lines(checked: list[tuple[str, xr.Dataset]]) -> list[str]:
 def _headline(verdict: Verdict) -> str:
     """A verdict for the claims table's first paragraph, in bold; one undecided only because
     an end lies at its threshold (analysis.verdicts, "at the edge") says so."""
-    edge = " (at the edge: an end of its interval lies at the threshold, see its row)"
+    edge = " (at the edge: an end of its interval lies within its Monte Carlo error of the threshold, see its row)"
     return f"**{verdict.verdict}**" + (edge if verdict.reason.startswith("at the edge") else "")
 
 
