@@ -108,7 +108,8 @@ def quantile_mc_error(draws: np.ndarray, q: float) -> float:
     statistic it tends to sqrt(q (1 - q) / B) / phi(z_q) standard deviations (0.042 at
     q = 0.025, B = 4000).  Infinite where a neighbouring draw is infinite; NaN draws are
     dropped, as in :func:`percentile_interval`."""
-    x = np.sort(np.asarray(draws, dtype=float)[~np.isnan(np.asarray(draws, dtype=float))])
+    x = np.asarray(draws, dtype=float)
+    x = np.sort(x[~np.isnan(x)])
     b = x.size
     if b < 2:
         return float("nan")

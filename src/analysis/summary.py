@@ -36,6 +36,7 @@ from .packing_checks import final_state, packing_problems
 from .packing_stats import LITERATURE, mean_interval, packing_statistics
 from .structure import last_dilute_state, low_k_log_by_seed
 from .verdicts import (
+    AT_EDGE,
     CONTRADICTED,
     NOT_YET,
     SUPPORTED,
@@ -439,7 +440,7 @@ def _headline(verdict: Verdict) -> str:
     """A verdict for the claims table's first paragraph, in bold; one undecided only because
     an end lies at its threshold (analysis.verdicts, "at the edge") says so."""
     edge = " (at the edge: an end of its interval lies within its Monte Carlo error of the threshold, see its row)"
-    return f"**{verdict.verdict}**" + (edge if verdict.reason.startswith("at the edge") else "")
+    return f"**{verdict.verdict}**" + (edge if verdict.reason.startswith(AT_EDGE) else "")
 
 
 def claims_markdown(ensembles: dict[str, Path], roles: dict[str, str], out: Path, confidence: float,

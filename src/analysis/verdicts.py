@@ -25,6 +25,7 @@ FEW_SAMPLES = FEW_PAIRS  # the same for the samples of one ensemble
 # errors (analysis.fits.quantile_mc_error) decides nothing: another draw of the bootstrap
 # resamples, not the data, could move it to the other side
 EDGE_MC_ERRORS = 2.0
+AT_EDGE = "at the edge"  # how the reason of such a verdict begins (the claims table's headline reads it)
 
 
 @dataclass(frozen=True)
@@ -50,9 +51,17 @@ def _at_edge(end: float, mc_error: float, threshold: float) -> str | None:
     """The reason an interval's ``end`` decides nothing against ``threshold``, or None:
     within EDGE_MC_ERRORS of its Monte Carlo standard error ``mc_error``."""
     if abs(end - threshold) < EDGE_MC_ERRORS * mc_error:
-        return (f"at the edge: the interval's end {end:.4f} lies within {EDGE_MC_ERRORS:g} Monte Carlo standard "
+        return (f"{AT_EDGE}: the interval's end {end:.4f} lies within {EDGE_MC_ERRORS:g} Monte Carlo standard "
                 f"errors (±{mc_error:.2g}, from the number of bootstrap resamples) of the threshold {threshold:g}")
     return None
+
+
+def _one_sided(claim: str, statistic: str, test: str, outcome: str, reason: str, end: float, mc_error: float,
+               threshold: float) -> Verdict:
+    """``outcome`` with ``reason``, decided by ``end`` against ``threshold``; undecided where
+    that end lies at the edge (:func:`_at_edge`)."""
+    edge = _at_edge(end, mc_error, threshold)
+    return Verdict(claim, statistic, test, UNDECIDED if edge else outcome, edge or reason)
 
 
 def _text(name: str, value: float, low: float, high: float) -> str:
@@ -71,20 +80,16 @@ def anomalous_pressure(attrs: dict, label: str) -> Verdict:
     """nu > 0 for mu = 1 (Sec. IV.B), from the 11, 12, 21, 22 block as the paper fits."""
     value, low, high = _interval(attrs, "nu_block")
     low_mc, high_mc = _mc_errors(attrs, "nu_block")
+    claim, statistic = f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high)
     test = f"interval above 0: supported; below {SMALLEST_ANOMALY}: contradicted"
     if few := _too_few(attrs):
-        return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
-                       UNDECIDED, few)
+        return Verdict(claim, statistic, test, UNDECIDED, few)
     if low > 0:
-        edge = _at_edge(low, low_mc, 0.0)
-        return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
-                       UNDECIDED if edge else SUPPORTED, edge or "the interval excludes ν ≤ 0")
+        return _one_sided(claim, statistic, test, SUPPORTED, "the interval excludes ν ≤ 0", low, low_mc, 0.0)
     if high < SMALLEST_ANOMALY:
-        edge = _at_edge(high, high_mc, SMALLEST_ANOMALY)
-        return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
-                       UNDECIDED if edge else CONTRADICTED, edge or f"the interval excludes any ν ≥ {SMALLEST_ANOMALY}")
-    return Verdict(f"C̊₁₁ diverges as k → 0 (ν > 0), {label}", _text("ν_block", value, low, high), test,
-                   UNDECIDED, "the interval holds both 0 and anomalous values")
+        return _one_sided(claim, statistic, test, CONTRADICTED, f"the interval excludes any ν ≥ {SMALLEST_ANOMALY}",
+                          high, high_mc, SMALLEST_ANOMALY)
+    return Verdict(claim, statistic, test, UNDECIDED, "the interval holds both 0 and anomalous values")
 
 
 def _equivalence(low: float, high: float, centre: float, margin: float) -> str:
@@ -149,13 +154,11 @@ def positive_exponent(attrs: dict, name: str, symbol: str, claim: str) -> Verdic
         return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED, few)
     low_mc, high_mc = _mc_errors(attrs, name)
     if low > 0:
-        edge = _at_edge(low, low_mc, 0.0)
-        return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED if edge else SUPPORTED,
-                       edge or "the interval excludes α ≤ 0")
+        return _one_sided(claim, _text(symbol, value, low, high), test, SUPPORTED, "the interval excludes α ≤ 0",
+                          low, low_mc, 0.0)
     if high < 0:
-        edge = _at_edge(high, high_mc, 0.0)
-        return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED if edge else CONTRADICTED,
-                       edge or "the interval excludes α ≥ 0")
+        return _one_sided(claim, _text(symbol, value, low, high), test, CONTRADICTED, "the interval excludes α ≥ 0",
+                          high, high_mc, 0.0)
     return Verdict(claim, _text(symbol, value, low, high), test, UNDECIDED, "the interval holds 0")
 
 
