@@ -58,42 +58,63 @@ paper_scale_packings() {
 }
 
 # the protocol tests of config/reference.yaml (N = 2048): seed 1 of every test first, then
-# the other seeds, two packings at a time on one rank each
+# the other seeds, two packings at a time on one rank each, two tests per call, the tests
+# whose seed 1 took the fewest MD steps first (so that the cheap tests' ensembles are whole
+# early, and a call's last packing leaves a core idle only once per two tests)
 protocol_test_packings() {
-  local targets=()
-  bash scripts/setup_env.sh  # the YAML reader below is the virtual environment's
-  # the tests: the conditions with an engine section of their own, each with the sizes and
-  # samples config/reference.yaml gives it; each packing's path at its largest N (an
-  # assignment, so that a failure of the reader stops the script)
+  bash scripts/setup_env.sh  # the YAML and netCDF readers below are the virtual environment's
+  # each packing's path at its test's largest N with the number of its call (0: the seeds 1);
+  # an assignment, so that a failure of the reader stops the script
   local list
   list=$(.venv/bin/python - <<'PY'
 import sys
+from pathlib import Path
 
+import netCDF4
 import yaml
 
 tests = [c for c in yaml.safe_load(open("config/reference.yaml"))["conditions"] if c.get("engine")]
 for c in tests:
     if not isinstance(c.get("samples"), int) or not c.get("sizes"):
         sys.exit(f"reference_study.sh: protocol test {c['name']} needs its own samples and sizes")
-for seed in range(1, max((c["samples"] for c in tests), default=0) + 1):
-    for c in tests:
-        if seed <= c["samples"]:
-            print(f"results/reference/packings/{c['name']}/N{max(c['sizes'])}/seed{seed}.nc")
+
+
+def packing(test: dict, seed: int) -> Path:
+    return Path(f"results/reference/packings/{test['name']}/N{max(test['sizes'])}/seed{seed}.nc")
+
+
+def seed1_steps(test: dict) -> float:
+    """MD steps of the test's seed 1, its cost; unknown (not made yet) sorts last."""
+    if not packing(test, 1).exists():
+        return float("inf")
+    with netCDF4.Dataset(packing(test, 1)) as f:
+        return float(f.getncattr("md_steps"))
+
+
+for test in tests:
+    print(0, packing(test, 1))
+for rank, test in enumerate(sorted(tests, key=seed1_steps)):
+    for seed in range(2, test["samples"] + 1):
+        print(1 + rank // 2, packing(test, seed))
 PY
   )
-  [ -n "$list" ] && mapfile -t targets <<< "$list"
-  [ "${#targets[@]}" -gt 0 ] || { echo "reference_study.sh: no protocol test in config/reference.yaml" >&2; exit 2; }
-  # seed 1 of every test in a call of its own, so that each test's first packing can be
-  # read before the rest are made (Snakemake does not keep the order of its targets)
-  local firsts=() rest=() target
-  for target in "${targets[@]}"; do
+  [ -n "$list" ] || { echo "reference_study.sh: no protocol test in config/reference.yaml" >&2; exit 2; }
+  # one Snakemake call per batch: seed 1 of every test in a call of its own, so that each
+  # test's first packing can be read before the rest are made (Snakemake does not keep the
+  # order of its targets within a call)
+  local targets=() current="" number target
+  while read -r number target; do
     # a finished packing stands (as at N = 16000: an edit of the plugin's sources since
     # it was made would otherwise remake it)
     [ -e "$target" ] && continue
-    if [[ "$target" == */seed1.nc ]]; then firsts+=("$target"); else rest+=("$target"); fi
-  done
-  [ "${#firsts[@]}" -gt 0 ] && protocol_test_batch "${firsts[@]}"
-  [ "${#rest[@]}" -gt 0 ] && protocol_test_batch "${rest[@]}"
+    if [ "$number" != "$current" ] && [ "${#targets[@]}" -gt 0 ]; then
+      protocol_test_batch "${targets[@]}"
+      targets=()
+    fi
+    current=$number
+    targets+=("$target")
+  done <<< "$list"
+  [ "${#targets[@]}" -gt 0 ] && protocol_test_batch "${targets[@]}"
   scripts/commit_reference.sh once
 }
 
