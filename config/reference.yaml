@@ -55,8 +55,10 @@ conditions:
   #    reference's 50 (engine.contact_law.normal_restitution)
   - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
-  # 5. a higher target pressure (the paper gives none): 10x
-  - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+  # 5. a higher target pressure (the paper gives none): 10x.  Seeds 1-16 (paired with all of
+  #    frictional_A's): with 8 its change of nu was undecided, +0.22 [-0.12, 0.52] against the
+  #    margin 0.5; 8 more cost ~45 min of a core
+  - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
      engine: {target_pressure: 100.0, max_cycles: 400}}
   # 6. a slower compression: a third of the reference's rate per unit time (the paper's rate
   #    per MD step at a larger timestep; its relaxations stay 50 time units at most).  A stage
