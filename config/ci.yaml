@@ -16,7 +16,7 @@ conditions:
   # a test of a protocol choice (a condition with engine values of its own): the paper's
   # schedule read literally, packings taken as relaxed, through every rule that reads them
   - {name: test_literal_schedule, mu: 1.0, model: A, protocol: standard, samples: 2,
-     engine: {relaxation: fixed, relaxation_time: 5.0, spin_drag: false, final_state: as_relaxed}}
+     about: "the paper's schedule read literally", engine: {relaxation: fixed, relaxation_time: 5.0, spin_drag: false, final_state: as_relaxed}}
 sizes: [64]
 samples: 3
 analysis:

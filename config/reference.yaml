@@ -37,7 +37,7 @@ conditions:
   #    not say how it lands in a window).  The adaptive timestep stays (equivalent to a fixed 1e-4, docs/notes/timestep-control.md;
   #    a fixed one costs 4x the MD steps).  Its spectra are of the contact stress as it is
   - {name: test_literal_schedule, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {relaxation: fixed, spin_drag: false, final_state: as_relaxed, max_cycles: 400}}
+     about: "the paper's schedule read literally", engine: {relaxation: fixed, spin_drag: false, final_state: as_relaxed, max_cycles: 400}}
   # 2. the size of the added damping: a tenth, on velocities alone (the two changes the
   #    issue names together: its verdict is on both); the final relaxation as in the
   #    reference (damping 10 on velocities and spins: balanced packings, only the history
@@ -46,26 +46,26 @@ conditions:
   #    balance or the cap.  Its relaxations before jamming run to the cap, the paper's
   #    length: free spins do not decay without a spin drag, and the rest criterion counts |w| R
   - {name: test_weak_drag, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {global_damping: 0.1, spin_drag: false, overshoot_time: 100.0, max_cycles: 400}}
+     about: "a tenth of the added damping, on velocities alone", engine: {global_damping: 0.1, spin_drag: false, overshoot_time: 100.0, max_cycles: 400}}
   # 3. a more dilute start (the paper: "a large two-dimensional box")
   - {name: test_dilute_start, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {initial_packing_fraction: 0.10, max_cycles: 400}}
+     about: "a start at phi = 0.10", engine: {initial_packing_fraction: 0.10, max_cycles: 400}}
   # 4. dissipative collisions: gamma_n' = gamma_t' = 4600 gives a normal restitution of 0.90 at
   #    the dilute phase's impact speeds ~1e-3 (0.85-0.94 over 1e-2-1e-4), against 0.999 of the
   #    reference's 50 (engine.contact_law.normal_restitution)
   - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
+     about: "a restitution of 0.90", engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
   # 5. a higher target pressure (the paper gives none): 10x.  Seeds 1-16 (paired with all of
   #    frictional_A's): with 8 its change of nu was undecided, +0.22 [-0.12, 0.52] against the
   #    margin 0.5; 8 more cost ~45 min of a core
   - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
-     engine: {target_pressure: 100.0, max_cycles: 400}}
+     about: "a target pressure of 100", engine: {target_pressure: 100.0, max_cycles: 400}}
   # 6. a slower compression: a third of the reference's rate per unit time (the paper's rate
   #    per MD step at a larger timestep; its relaxations stay 50 time units at most).  A stage
   #    of 5e-3 strain then lasts 30 time units, and the rest criterion of the dilute
   #    relaxations, tied to the compression's affine speed, is 3x stricter
   - {name: test_slow_compression, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
-     engine: {strain_rate: 1.6666666666666666e-4, max_cycles: 400}}
+     about: "a third of the compression rate", engine: {strain_rate: 1.6666666666666666e-4, max_cycles: 400}}
 sizes: [1024, 2048, 16000]
 samples: [16, 16, 8]           # 8 at the paper's N = 16000: 1.3-2.5 h of both cores each
 results: results/reference

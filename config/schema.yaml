@@ -38,6 +38,11 @@ properties:
           minItems: 1
           uniqueItems: true
           items: {type: integer, minimum: 16, multipleOf: 2}
+        about:
+          description: "a test of a protocol choice (a condition with engine values of its own): that choice in
+            words, a noun phrase; the claims' rows read '<about> (<its engine values>) leaves ν as it is'"
+          type: string
+          minLength: 1
         samples:
           description: "this condition's packings per size, seeds 1..samples (default: the study's samples)"
           type: integer

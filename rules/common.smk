@@ -242,8 +242,9 @@ ROLLING_SENSITIVITY = rolling_sensitivity()
 def protocol_tests():
     """{condition: (role condition, N, choice)} for each condition outside the roles with an
     `engine:` section of its own whose other engine parameters are a role's condition's: a
-    test of the protocol choices that section sets ("key: value, ..."), against that role
-    at the condition's largest N ("What could make nu ~ 1" in claims.md)."""
+    test of the protocol choices that section sets ("key: value, ...", after the condition's
+    `about`, the choice in words, where it gives one), against that role at the condition's
+    largest N ("What could make nu ~ 1" in claims.md)."""
     from engine.params import COST_BOUNDS
 
     found = {}
@@ -256,8 +257,14 @@ def protocol_tests():
         for reference in ROLES.values():
             if reference in ENGINE and rest == {k: v for k, v in ENGINE[reference].items() if k not in own}:
                 choice = ", ".join(f"{key}: {json.dumps(value)}" for key, value in chosen.items())  # YAML's spelling
+                if c.get("about"):
+                    choice = f"{c['about']} ({choice})"
                 found[name] = (reference, max(condition_sizes(name)), choice)
                 break
+    misplaced = [c["name"] for c in config["conditions"] if c.get("about") and c["name"] not in found]
+    if misplaced:
+        raise ValueError(f"config conditions {misplaced}: 'about' names the choice of a test of the protocol, a "
+                         "condition with engine values of its own whose other engine values are a role's condition's")
     return found
 
 

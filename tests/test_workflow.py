@@ -295,6 +295,7 @@ def test_one_figure_needs_only_its_inputs(project):
     ("sizes: [64, 64]", "sizes"),  # one size twice: a finite-size fit of one size
     ("results: results/../../etc", "results"),  # outputs outside results/
     ("colour: red", "colour"),
+    ("conditions: [{name: x, mu: 1, model: A, protocol: standard, about: ''}]", "about"),
 ])
 def test_bad_config_fails_before_any_job(project, change, key):
     bad = project / "bad.yaml"
@@ -311,6 +312,9 @@ def test_bad_config_fails_before_any_job(project, change, key):
      "config conditions: the name 'x' is given to more than one condition"),
     ("figures: {frictional: frictionalA}", "config figures.frictional = 'frictionalA' is not one of the conditions"),
     ("samples: [2, 3]", "config samples: 2 numbers for 1 sizes [64] (one per size"),
+    # 'about' words the choice of a test of the protocol; on any other condition it would be lost
+    ("conditions: [{name: x, mu: 1, model: A, protocol: standard, about: a choice}]",
+     "config conditions ['x']: 'about' names the choice of a test of the protocol"),
 ])
 def test_a_config_the_schema_cannot_judge_fails_before_any_job_naming_the_key(project, change, message):
     bad = project / "bad.yaml"
@@ -498,6 +502,8 @@ def test_ci_study_end_to_end(project):
     assert claims.count("| **") >= 13 and "The paper's anomaly" in claims
     assert "14 of 14 packings pass." in claims  # analysis.packing_checks, on every packing
     assert "## What could make ν ≈ 1" in claims and "test_literal_schedule against frictional_A" in claims
+    # the test's row names its choice in words (config: about) before its engine values
+    assert "the paper's schedule read literally (relaxation: \"fixed\", " in claims
     with open(project / "results" / "summary" / "packings.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert {row["checks"] for row in rows} == {"ok"}
