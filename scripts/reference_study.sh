@@ -9,7 +9,8 @@
 #   N16000-1   frictional_A and frictionless at N = 16000, seeds alternating (A1, F1, A2, ...)
 #   N16000-2   switch and frictional_B at N = 16000, seeds alternating
 #   protocol-tests  the tests of the protocol's unstated choices (the conditions with an engine section of their own) at
-#              N = 2048, seed 1 of every test first, two packings at a time on one rank each
+#              N = 2048, two packings at a time on one rank each: seed 1 of every test first, then the
+#              other seeds two tests at a time, the tests whose seed 1 took the fewest MD steps first
 #   A finished packing of the N = 16000 and protocol-test stages stands: Snakemake is not
 #   asked for it again, so --forcerun does not remake it (delete the file instead).
 #   The N = 16000 stages make one packing at a time on both MPI ranks, so that each one is
@@ -63,8 +64,17 @@ paper_scale_packings() {
 # early, and a call's last packing leaves a core idle only once per two tests)
 protocol_test_packings() {
   bash scripts/setup_env.sh  # the YAML and netCDF readers below are the virtual environment's
-  # each packing's path at its test's largest N with the number of its call (0: the seeds 1);
-  # an assignment, so that a failure of the reader stops the script
+  protocol_test_batches 0 0  # the seeds 1
+  protocol_test_batches 1 ""  # the others, ordered by the costs of the seeds 1 just made
+  scripts/commit_reference.sh once
+}
+
+# the protocol-test packings of the batches numbered $1 to $2 (open: to the last) that are
+# not made yet, one Snakemake call per batch, the order read afresh from the packings there
+protocol_test_batches() {
+  local first=$1 last=$2
+  # each packing's path at its test's largest N with the number of its batch (0: the seeds
+  # 1); an assignment, so that a failure of the reader stops the script
   local list
   list=$(.venv/bin/python - <<'PY'
 import sys
@@ -99,11 +109,13 @@ for rank, test in enumerate(sorted(tests, key=seed1_steps)):
 PY
   )
   [ -n "$list" ] || { echo "reference_study.sh: no protocol test in config/reference.yaml" >&2; exit 2; }
-  # one Snakemake call per batch: seed 1 of every test in a call of its own, so that each
-  # test's first packing can be read before the rest are made (Snakemake does not keep the
-  # order of its targets within a call)
+  # one Snakemake call per batch (Snakemake does not keep the order of its targets within a
+  # call): seed 1 of every test in a call of its own, so that each test's first packing can
+  # be read before the rest are made
   local targets=() current="" number target
   while read -r number target; do
+    [ "$number" -lt "$first" ] && continue
+    [ -n "$last" ] && [ "$number" -gt "$last" ] && continue
     # a finished packing stands (as at N = 16000: an edit of the plugin's sources since
     # it was made would otherwise remake it)
     [ -e "$target" ] && continue
@@ -114,12 +126,12 @@ PY
     current=$number
     targets+=("$target")
   done <<< "$list"
-  [ "${#targets[@]}" -gt 0 ] && protocol_test_batch "${targets[@]}"
-  scripts/commit_reference.sh once
+  if [ "${#targets[@]}" -gt 0 ]; then protocol_test_batch "${targets[@]}"; fi
 }
 
 protocol_test_batch() {
-  ./study.sh "$@" --cores 2 "${extra[@]}" --configfile config/reference.yaml \
+  # stdin from /dev/null: the caller's loop reads its list there, and mpiexec forwards stdin
+  ./study.sh "$@" --cores 2 "${extra[@]}" --configfile config/reference.yaml < /dev/null \
     || echo "$(date -u +%FT%TZ) a protocol-test packing failed: see its log under results/reference/logs/packing"
 }
 
