@@ -53,7 +53,9 @@ conditions:
   # 4. dissipative collisions: gamma_n' = gamma_t' = 4600 gives a normal restitution of 0.90 at
   #    the dilute phase's impact speeds ~1e-3 (0.85-0.94 over 1e-2-1e-4), against 0.999 of the
   #    reference's 50 (engine.contact_law.normal_restitution)
-  - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
+  #    Seeds 1-16, as test 5: with 8 its verdict was undecided at the edge, the paired change of
+  #    nu -0.12 [-0.491, 0.19] with the end's Monte Carlo error 0.008 against the margin 0.5
+  - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
      about: "a restitution of 0.90", engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
   # 5. a higher target pressure (the paper gives none): 10x.  Seeds 1-16 (paired with all of
   #    frictional_A's): with 8 its change of nu was undecided, +0.22 [-0.12, 0.52] against the

@@ -40,7 +40,7 @@ properties:
           items: {type: integer, minimum: 16, multipleOf: 2}
         about:
           description: "a test of a protocol choice (a condition with engine values of its own): that choice in
-            words, a noun phrase; the claims' rows read '<about> (<its engine values>) leaves ν as it is'"
+            words, a noun phrase; the claims' rows read '<about> (<its engine values>) does not move ν by 0.5 or more'"
           type: string
           minLength: 1
         samples:

@@ -264,7 +264,8 @@ def protocol_tests():
     misplaced = [c["name"] for c in config["conditions"] if c.get("about") and c["name"] not in found]
     if misplaced:
         raise ValueError(f"config conditions {misplaced}: 'about' names the choice of a test of the protocol, a "
-                         "condition with engine values of its own whose other engine values are a role's condition's")
+                         "condition that is no role's, with engine values of its own (besides cost bounds such as "
+                         "max_cycles) and otherwise a role's condition's engine values")
     return found
 
 

@@ -221,9 +221,12 @@ def test_paired_exponent_difference_cancels_what_the_pairs_share():
     noise = lambda: np.exp(rng.normal(0.0, 0.02, (seeds, k.size)))  # noqa: E731
     first = k ** -(1.0 + tilt) * noise()
     second = k ** -(0.0 + tilt) * noise()
-    value, low, high = paired_exponent_difference((k, first, (0.4, 2.1)), (k, second, (0.4, 2.1)), confidence=0.95,
-                                                  resamples=500)
+    value, low, high, low_mc, high_mc = paired_exponent_difference((k, first, (0.4, 2.1)), (k, second, (0.4, 2.1)),
+                                                                   confidence=0.95, resamples=500)
     assert low < 1.0 < high and high - low < 0.1 and value == pytest.approx(1.0, abs=0.05)
+    # the ends' Monte Carlo errors: those of order statistics of 500 draws, a few per cent
+    # of the interval's width (the normal asymptote: 0.06 of a standard deviation)
+    assert 0 < low_mc < 0.1 * (high - low) and 0 < high_mc < 0.1 * (high - low)
     with pytest.raises(ValueError, match="differ in number"):
         paired_exponent_difference((k, first, (0.4, 2.1)), (k, second[:5], (0.4, 2.1)), confidence=0.95,
                                    resamples=100)

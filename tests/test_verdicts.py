@@ -20,6 +20,7 @@ from analysis.verdicts import (
     identity_violations,
     leaves_nu_unchanged,
     off_diagonal_blocks_vanish,
+    paired_difference,
     positive_exponent,
 )
 
@@ -75,6 +76,26 @@ def test_an_end_within_its_monte_carlo_error_of_a_threshold_decides_nothing():
     assert exponent_near(edge(2.5, 1.6, np.inf, low_mc=0.004, high_mc=np.inf), "nu_block", "ν", 1.0,
                          "c").verdict == CONTRADICTED
     assert exponent_near(edge(2.5, 1.6, 3.0, low_mc=np.inf), "nu_block", "ν", 1.0, "c").verdict == UNDECIDED
+
+
+def test_a_paired_end_within_its_monte_carlo_error_of_its_threshold_decides_nothing():
+    """The restitution test at N = 2048 gave a paired change of nu of -0.12 [-0.491, 0.19]
+    against the margin 0.5, an end that ran from -0.491 to -0.523 over ten bootstrap
+    seeds: undecided at the edge, as a single ensemble's end would be.  Decided where the
+    error is small or not given (a 4-tuple), and the sign of a paired difference likewise."""
+    restitution = leaves_nu_unchanged((-0.12, -0.491, 0.19, 8, 0.008, 0.006), "c", "a; b")
+    assert restitution.verdict == UNDECIDED and "-0.4910" in restitution.reason and "0.5" in restitution.reason
+    assert leaves_nu_unchanged((-0.12, -0.491, 0.19, 8, 0.001, 0.006), "c", "a; b").verdict == SUPPORTED
+    assert leaves_nu_unchanged((-0.12, -0.491, 0.19, 8), "c", "a; b").verdict == SUPPORTED
+    # a contradiction rests on the end nearer the margin
+    assert leaves_nu_unchanged((0.8, 0.505, 1.1, 8, 0.004, 0.0), "c", "a; b").verdict == UNDECIDED
+    assert leaves_nu_unchanged((0.8, 0.505, 1.1, 8, 0.0, 0.1), "c", "a; b").verdict == CONTRADICTED
+    # the sign of a difference rests on the end nearer 0
+    assert paired_difference((-0.2, -0.4, -0.005, 16, 0.0, 0.004), "ν", "c", -1.0).verdict == UNDECIDED
+    assert paired_difference((-0.2, -0.4, -0.005, 16, 0.004, 0.0), "ν", "c", -1.0).verdict == SUPPORTED
+    assert paired_difference((0.2, 0.005, 0.4, 16, 0.004, 0.0), "ν", "c", -1.0).verdict == UNDECIDED
+    assert paired_difference((0.2, 0.005, 0.4, 16, 0.0, 0.004), "ν", "c", -1.0).verdict == CONTRADICTED
+    assert paired_difference((-0.2, -0.4, 0.1, 16, 0.0, 0.4), "ν", "c", -1.0).verdict == UNDECIDED
 
 
 def test_the_headline_says_when_a_verdict_is_undecided_at_the_edge():
@@ -276,7 +297,8 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
                                  "t_steep": (steep, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
     text = "\n".join(lines)
     assert "## What could make ν ≈ 1" in text
-    claims = {line.split(" leaves ν")[0].strip("| "): line for line in lines if " leaves ν as it is: t_" in line}
+    claims = {line.split(" does not move ν")[0].strip("| "): line for line in lines
+              if " does not move ν by 0.5 or more: t_" in line}
     assert "**supported**" in claims["spin_drag: False"] and "8 pairs" in claims["spin_drag: False"]
     assert "**supported**" in claims["target_pressure: 100"]
     assert "**contradicted**" in claims["relaxation: fixed"] and "the choice changes ν" in claims["relaxation: fixed"]
@@ -301,9 +323,10 @@ def test_protocol_test_rows_give_nu_of_c11_beside_nu_block(tmp_path):
     unbalanced.attrs.update({name: reference.attrs[name] + 1 for name in ("nu", "nu_low", "nu_high")})
     lines = protocol_test_lines({"t_unbalanced": (unbalanced, reference, "frictional_A", "final_state: as_relaxed"),
                                  "t_same": (reference, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
-    block = {line.split(":")[2].split(" against")[0].strip(): line for line in lines if " leaves ν as it is: t_" in line}
+    block = {line.split(":")[2].split(" against")[0].strip(): line for line in lines
+             if " does not move ν by 0.5 or more: t_" in line}
     c11 = {line.split(":")[2].split(" against")[0].strip(): line for line in lines
-           if " leaves ν of C̊₁₁ as it is: t_" in line}
+           if " does not move ν of C̊₁₁ by 0.5 or more: t_" in line}
     assert set(block) == set(c11) == {"t_unbalanced", "t_same"}
     assert "**supported**" in block["t_unbalanced"] and "**supported**" in block["t_same"]
     assert "**supported**" in c11["t_same"] and "**contradicted**" in c11["t_unbalanced"]
@@ -319,7 +342,7 @@ def test_protocol_test_rows_give_nu_of_c11_beside_nu_block(tmp_path):
     assert row[5].strip().startswith(f"{reference.attrs['nu'] + 1:.2f} [")
     stale = protocol_test_lines({"t_stale": (reference.drop_vars("C11_radial_per_sample"), reference, "frictional_A",
                                              "relaxation: fixed")}, 0.95, 50)
-    assert any("lacks `C11_radial_per_sample`" in line and "leaves ν of C̊₁₁" in line for line in stale)
+    assert any("lacks `C11_radial_per_sample`" in line and "does not move ν of C̊₁₁" in line for line in stale)
 
 
 def test_claims_of_a_study_in_progress_say_which_rows_are_not_yet_run(tmp_path):

@@ -168,11 +168,13 @@ def bootstrap_exponent(x: np.ndarray, per_sample: np.ndarray, statistic: Callabl
 
 def paired_exponent_difference(first: tuple[np.ndarray, np.ndarray, tuple[float, float]],
                                second: tuple[np.ndarray, np.ndarray, tuple[float, float]], sign: float = -1.0,
-                               *, confidence: float, resamples: int, seed: int = 0) -> tuple[float, float, float]:
+                               *, confidence: float, resamples: int, seed: int = 0
+                               ) -> tuple[float, float, float, float, float]:
     """exponent(first) - exponent(second), each ``(x, rows, window)``: sign * d log y / d log x
     of the rows' mean over the window.  Rows are paired (row i of both from the same seed);
     the bootstrap redraws the pairs jointly, so what a pair shares (its start state)
-    cancels.  Returns (value, low, high)."""
+    cancels.  Returns (value, low, high, low_mc, high_mc): the interval's ends with their
+    Monte Carlo standard errors (:func:`interval_mc_errors`)."""
     (x1, rows1, w1), (x2, rows2, w2) = first, second
     if rows1.shape[0] != rows2.shape[0]:
         raise ValueError(f"paired rows differ in number: {rows1.shape[0]} and {rows2.shape[0]}")
@@ -188,7 +190,7 @@ def paired_exponent_difference(first: tuple[np.ndarray, np.ndarray, tuple[float,
     rng = np.random.default_rng(seed)
     draws = [delta(rng.integers(0, s, s)) for _ in range(resamples)]
     low, high = percentile_interval(draws, confidence, s) or (np.nan, np.nan)
-    return delta(np.arange(s)), low, high
+    return (delta(np.arange(s)), low, high, *interval_mc_errors(draws, confidence, s))
 
 
 def paired_mean_difference(first: dict[int, float], second: dict[int, float], confidence: float,

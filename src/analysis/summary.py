@@ -39,16 +39,22 @@ from .verdicts import (
     AT_EDGE,
     CONTRADICTED,
     NOT_YET,
+    SMALLEST_ANOMALY,
     SUPPORTED,
     UNDECIDED,
     Verdict,
-    anomalous_pressure,
     difference,
     dilute_density_excess,
+    exponent_near,
     identity_violations,
     leaves_nu_unchanged,
     paper_verdicts,
 )
+
+# the claim of a seed-paired row: a choice does not move nu by the margin of its test
+# (analysis.verdicts.leaves_nu_unchanged) or more
+UNMOVED = f"does not move {{quantity}} by {SMALLEST_ANOMALY:g} or more"
+
 
 PACKING_COLUMNS = ["path", "mu", "model", "protocol", "rolling", "final_state", "n_particles", "seed", "pressure",
                    "packing_fraction", "jamming_packing_fraction", "switch_packing_fraction", "max_force_residual",
@@ -118,12 +124,13 @@ PAIRED_ROWS = {"nu_block": ("C_pressure_block_per_sample", "nu_block_window", "�
 
 
 def paired_nu_difference(first: xr.Dataset, second: xr.Dataset, confidence: float, resamples: int,
-                         exponent: str = "nu_block") -> tuple[float, float, float, int] | None:
+                         exponent: str = "nu_block") -> tuple[float, float, float, int, float, float] | None:
     """``exponent`` (nu_block or nu, :data:`PAIRED_ROWS`) of first minus that of second,
     seed-paired over the seeds both ensembles hold (conditions that share seeds share
     their start states: the friction switch against the standard protocol, one rolling law
-    against the other), with its bootstrap interval and the number of pairs; None where
-    the ensembles lack per-sample rows or share fewer than 2 seeds."""
+    against the other), with its bootstrap interval, the number of pairs and the
+    interval's ends' Monte Carlo errors, (value, low, high, pairs, low_mc, high_mc); None
+    where the ensembles lack per-sample rows or share fewer than 2 seeds."""
     name, window, _ = PAIRED_ROWS[exponent]
     if name not in first or name not in second:
         return None
@@ -133,11 +140,11 @@ def paired_nu_difference(first: xr.Dataset, second: xr.Dataset, confidence: floa
         return None
     rows_a = first[name].values[[seeds_a.index(s) for s in common]]
     rows_b = second[name].values[[seeds_b.index(s) for s in common]]
-    value, low, high = paired_exponent_difference(
+    value, low, high, low_mc, high_mc = paired_exponent_difference(
         (first["shell_k"].values, rows_a, tuple(first.attrs[window])),
         (second["shell_k"].values, rows_b, tuple(second.attrs[window])),
         confidence=confidence, resamples=resamples)
-    return value, low, high, len(common)
+    return value, low, high, len(common), low_mc, high_mc
 
 
 def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Dataset, str]], confidence: float,
@@ -157,7 +164,7 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Datase
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
     for condition, (changed, standard, reference) in sensitivity.items():
         n = int(changed.attrs["n_particles"])
-        claim = f"the rolling convention leaves ν as it is: {condition} against {reference}, N = {n}"
+        claim = f"the rolling convention {UNMOVED.format(quantity='ν')}: {condition} against {reference}, N = {n}"
         lines.append(_nu_change_row(claim, "the convention", (condition, changed), (reference, standard),
                                     confidence, resamples))
     return lines
@@ -165,9 +172,11 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Datase
 
 def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], standard: tuple[str, xr.Dataset],
                    confidence: float, resamples: int, exponent: str = "nu_block") -> str:
-    """A claims row: ``subject`` leaves ``exponent`` (nu_block or nu, :data:`PAIRED_ROWS`)
-    as it is (analysis.verdicts.leaves_nu_unchanged), the (name, ensemble) ``changed``
-    seed-paired with ``standard``, the unpaired difference of the whole ensembles beside it."""
+    """A claims row: ``subject`` does not move ``exponent`` (nu_block or nu,
+    :data:`PAIRED_ROWS`) by SMALLEST_ANOMALY or more (analysis.verdicts.leaves_nu_unchanged),
+    the (name, ensemble) ``changed`` seed-paired with ``standard``, with the unpaired
+    difference of the whole ensembles and each ensemble's own verdict on ν ≈ 1 for that
+    exponent beside it."""
     (condition, a), (reference, b) = changed, standard
     rows, _, symbol = PAIRED_ROWS[exponent]
     if rows not in a or rows not in b:
@@ -175,8 +184,9 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
     contrast = paired_nu_difference(a, b, confidence, resamples, exponent)
     if contrast is None:
         return f"| {claim} | no seed the two ensembles share | — | — | — |"
-    anomaly = "; ".join(f"{anomalous_pressure(dict(ds.attrs), name).verdict} ({name}, "
-                        f"{int(ds.attrs['n_samples'])} samples)" for name, ds in ((reference, b), (condition, a)))
+    near_one = "; ".join(f"{exponent_near(dict(ds.attrs), exponent, symbol, 1.0, '').verdict} ({name}, "
+                         f"{int(ds.attrs['n_samples'])} samples)" for name, ds in ((reference, b), (condition, a)))
+    anomaly = f"own verdicts on {symbol} ≈ 1: {near_one}"
     v = leaves_nu_unchanged(contrast, claim, anomaly, subject, symbol)
     unpaired = difference(dict(a.attrs), dict(b.attrs), exponent, symbol, claim, 1.0).statistic
     return f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |"
@@ -212,9 +222,11 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     lines = ["", "## What could make ν ≈ 1: the protocol's unstated choices", "",
              "Each test changes one choice the paper leaves open and is seed-paired with the condition it "
              "varies (the same seeds: the same start states, unless the test changes the start). A verdict "
-             "'supported' says the choice leaves ν as it is (the paired interval excludes any change of 0.5, "
-             "half the paper's ν); 'contradicted' says it moves ν by 0.5 or more. The ensembles' own verdicts "
-             "on ν ≈ 1 are in the measured column; the packing statistics and the diagnostics below list the "
+             f"'supported' says the choice does not move ν by {SMALLEST_ANOMALY:g} or more (the paired interval "
+             f"excludes any change of {SMALLEST_ANOMALY:g}, half the paper's ν; a smaller change may still be "
+             f"significant, and the reason says so); 'contradicted' says it moves ν by {SMALLEST_ANOMALY:g} or more. "
+             "Each ensemble's own verdict on ν ≈ 1 (its interval within 0.5 of 1) is in the measured column; "
+             "the packing statistics and the diagnostics below list the "
              "tests too. The spectra of packings taken as relaxed (final_state: as_relaxed) are of the contact "
              "stress as it is (Eq. hardy, without a kinetic part), their residual forces included; the "
              "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div). The block does not "
@@ -227,7 +239,7 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     for condition, (changed, standard, reference, choice) in tests.items():
         n = int(changed.attrs["n_particles"])
         for exponent, quantity in (("nu_block", "ν"), ("nu", "ν of C̊₁₁")):
-            claim = f"{choice} leaves {quantity} as it is: {condition} against {reference}, N = {n}"
+            claim = f"{choice} {UNMOVED.format(quantity=quantity)}: {condition} against {reference}, N = {n}"
             lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard),
                                         confidence, resamples, exponent))
         a = changed.attrs

@@ -184,39 +184,51 @@ def difference(first: dict, second: dict, name: str, symbol: str, claim: str, ex
 
 
 def _signed_difference(claim: str, statistic: str, test: str, delta: float, low: float, high: float,
-                       expected_sign: float) -> Verdict:
-    """The claim that a difference has ``expected_sign``: its interval on that side of 0."""
-    if low * high > 0 and np.sign(delta) == np.sign(expected_sign):
-        return Verdict(claim, statistic, test, SUPPORTED, "the difference excludes 0, with the claimed sign")
-    if low * high > 0:
-        return Verdict(claim, statistic, test, CONTRADICTED, "the difference excludes 0, with the other sign")
-    return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
+                       expected_sign: float, mc_errors: tuple[float, float] = (0.0, 0.0)) -> Verdict:
+    """The claim that a difference has ``expected_sign``: its interval on that side of 0;
+    undecided where the end nearer 0 lies at the edge (``mc_errors``: the ends' Monte Carlo
+    standard errors, 0 where none were measured)."""
+    if low * high <= 0:
+        return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
+    outcome, reason = ((SUPPORTED, "the difference excludes 0, with the claimed sign")
+                       if np.sign(delta) == np.sign(expected_sign)
+                       else (CONTRADICTED, "the difference excludes 0, with the other sign"))
+    end, mc_error = (low, mc_errors[0]) if low > 0 else (high, mc_errors[1])
+    return _one_sided(claim, statistic, test, outcome, reason, end, mc_error, 0.0)
 
 
-def paired_difference(contrast: tuple[float, float, float, int], symbol: str, claim: str,
-                      expected_sign: float) -> Verdict:
-    """A seed-paired difference (value, low, high, pairs) with the claimed sign."""
-    delta, low, high, pairs = contrast
+def _paired(contrast: tuple) -> tuple[float, float, float, int, tuple[float, float]]:
+    """A seed-paired contrast (value, low, high, pairs[, low_mc, high_mc]) with its ends'
+    Monte Carlo errors (0 where the contrast gives none: its ends are then taken as exact)."""
+    delta, low, high, pairs, *mc = contrast
+    return delta, low, high, int(pairs), (float(mc[0]), float(mc[1])) if mc else (0.0, 0.0)
+
+
+def paired_difference(contrast: tuple, symbol: str, claim: str, expected_sign: float) -> Verdict:
+    """A seed-paired difference (value, low, high, pairs[, low_mc, high_mc]) with the claimed
+    sign."""
+    delta, low, high, pairs, mc_errors = _paired(contrast)
     statistic = _text(f"Δ{symbol}", delta, low, high) + f" (seed-paired, {pairs} pairs)"
     test = "paired interval on the claimed side of 0: supported; on the other: contradicted"
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    return _signed_difference(claim, statistic, test, delta, low, high, expected_sign)
+    return _signed_difference(claim, statistic, test, delta, low, high, expected_sign, mc_errors)
 
 
-def leaves_nu_unchanged(contrast: tuple[float, float, float, int], claim: str, anomaly: str,
+def leaves_nu_unchanged(contrast: tuple, claim: str, anomaly: str,
                         subject: str = "the convention", symbol: str = "ν_block") -> Verdict:
     """A choice (``subject``: a convention of the contact law, the rolling law of Eq.
     rotation against LAMMPS's; or a choice of the protocol the paper leaves open) leaves
     the exponent ``symbol`` (nu_block, or nu of C_ring_11) as it is, an equivalence test on
-    the seed-paired difference (value, low, high, pairs): supported where the interval lies
+    the seed-paired difference (value, low, high, pairs[, low_mc, high_mc]: the ends' Monte
+    Carlo errors, for the edge rule of :func:`_equivalence_verdict`): supported where the interval lies
     within +-SMALLEST_ANOMALY (it excludes any change worth the name, even if it also
     excludes 0), contradicted where it lies beyond (it excludes every smaller change: the
     choice moves nu by half the paper's nu or more), else undecided; ``anomaly``: the two
-    ensembles' own anomaly verdicts, for the statistic."""
-    delta, low, high, pairs = contrast
+    ensembles' own verdicts on the anomaly, as text, for the statistic."""
+    delta, low, high, pairs, mc_errors = _paired(contrast)
     margin = SMALLEST_ANOMALY
-    statistic = _text(f"Δ{symbol}", delta, low, high) + f" (seed-paired, {pairs} pairs); anomaly verdicts: {anomaly}"
+    statistic = _text(f"Δ{symbol}", delta, low, high) + f" (seed-paired, {pairs} pairs); {anomaly}"
     test = f"paired interval within ±{margin:g}: supported; beyond ±{margin:g}: contradicted"
     if not (np.isfinite(low) and np.isfinite(high)):
         return Verdict(claim, statistic, test, UNDECIDED, "no finite bootstrap interval")
@@ -226,7 +238,7 @@ def leaves_nu_unchanged(contrast: tuple[float, float, float, int], claim: str, a
     return _equivalence_verdict(claim, statistic, test, (low, high), 0.0, margin, {
         SUPPORTED: f"the interval excludes any change of {margin:g} or more (half the paper's ν){small}",
         CONTRADICTED: f"the interval excludes every change smaller than {margin:g}: {subject} changes ν",
-        UNDECIDED: f"the interval holds changes both below and above {margin:g}"})
+        UNDECIDED: f"the interval holds changes both below and above {margin:g}"}, mc_errors)
 
 
 def off_diagonal_blocks_vanish(c: np.ndarray, e: np.ndarray, confidence: float, samples: int) -> Verdict:
@@ -313,12 +325,13 @@ def not_yet(claim: str, missing: list[str]) -> Verdict:
 
 def paper_verdicts(frictional: dict, model_b: dict | None, frictionless: dict | None, switch: dict | None,
                    shells: tuple[np.ndarray, np.ndarray], confidence: float,
-                   switch_contrast: tuple[float, float, float, int] | None = None) -> list[Verdict]:
+                   switch_contrast: tuple | None = None) -> list[Verdict]:
     """Every claim of the paper the study tests, in the paper's order; the dicts are the
     ensembles' attributes (None for a role whose ensemble is not there yet: its claims get
     a "not yet" row), ``shells`` the frictional ensemble's C_radial_shell and error,
     ``switch_contrast`` the seed-paired nu_block(switch) - nu_block(standard) with its
-    interval and number of pairs (independent ensembles where None)."""
+    interval, number of pairs and the ends' Monte Carlo errors (independent ensembles
+    where None)."""
     roles = {"model B": model_b, "frictionless": frictionless, "friction-switch": switch}
     switch_claim = "the friction switch removes the anomaly: ν(switch) < ν(standard) (Sec. IV.D, Fig. 9)"
     rows = [  # (claim, the roles it needs besides the frictional one, its verdict for that claim)
