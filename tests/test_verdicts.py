@@ -96,6 +96,10 @@ def test_a_paired_end_within_its_monte_carlo_error_of_its_threshold_decides_noth
     assert paired_difference((0.2, 0.005, 0.4, 16, 0.004, 0.0), "ν", "c", -1.0).verdict == UNDECIDED
     assert paired_difference((0.2, 0.005, 0.4, 16, 0.0, 0.004), "ν", "c", -1.0).verdict == CONTRADICTED
     assert paired_difference((-0.2, -0.4, 0.1, 16, 0.0, 0.4), "ν", "c", -1.0).verdict == UNDECIDED
+    # no bootstrap interval (NaN ends) decides nothing
+    nan = float("nan")
+    assert paired_difference((-0.2, nan, nan, 16, nan, nan), "ν", "c", -1.0).verdict == UNDECIDED
+    assert paired_difference((0.2, nan, nan, 16), "ν", "c", -1.0).verdict == UNDECIDED
 
 
 def test_the_headline_says_when_a_verdict_is_undecided_at_the_edge():

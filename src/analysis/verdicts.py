@@ -188,10 +188,10 @@ def _signed_difference(claim: str, statistic: str, test: str, delta: float, low:
     """The claim that a difference has ``expected_sign``: its interval on that side of 0;
     undecided where the end nearer 0 lies at the edge (``mc_errors``: the ends' Monte Carlo
     standard errors, 0 where none were measured)."""
-    if low * high <= 0:
+    if not low * high > 0:  # written so, a NaN end (no bootstrap interval) decides nothing
         return Verdict(claim, statistic, test, UNDECIDED, "the difference's interval holds 0")
     outcome, reason = ((SUPPORTED, "the difference excludes 0, with the claimed sign")
-                       if np.sign(delta) == np.sign(expected_sign)
+                       if np.sign(low) == np.sign(expected_sign)
                        else (CONTRADICTED, "the difference excludes 0, with the other sign"))
     end, mc_error = (low, mc_errors[0]) if low > 0 else (high, mc_errors[1])
     return _one_sided(claim, statistic, test, outcome, reason, end, mc_error, 0.0)
