@@ -180,10 +180,10 @@ def difference(first: dict, second: dict, name: str, symbol: str, claim: str, ex
     if not (np.isfinite(low) and np.isfinite(high)):
         return Verdict(claim, statistic, test, UNDECIDED,
                        "an interval is open (a grid fit at its bound) or missing: no finite difference")
-    return _signed_difference(claim, statistic, test, delta, low, high, expected_sign)
+    return _signed_difference(claim, statistic, test, low, high, expected_sign)
 
 
-def _signed_difference(claim: str, statistic: str, test: str, delta: float, low: float, high: float,
+def _signed_difference(claim: str, statistic: str, test: str, low: float, high: float,
                        expected_sign: float, mc_errors: tuple[float, float] = (0.0, 0.0)) -> Verdict:
     """The claim that a difference has ``expected_sign``: its interval on that side of 0;
     undecided where the end nearer 0 lies at the edge (``mc_errors``: the ends' Monte Carlo
@@ -212,7 +212,7 @@ def paired_difference(contrast: tuple, symbol: str, claim: str, expected_sign: f
     test = "paired interval on the claimed side of 0: supported; on the other: contradicted"
     if pairs < FEW_PAIRS:
         return Verdict(claim, statistic, test, UNDECIDED, f"{pairs} pairs: a bootstrap over so few is unreliable")
-    return _signed_difference(claim, statistic, test, delta, low, high, expected_sign, mc_errors)
+    return _signed_difference(claim, statistic, test, low, high, expected_sign, mc_errors)
 
 
 def leaves_nu_unchanged(contrast: tuple, claim: str, anomaly: str,
