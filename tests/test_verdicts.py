@@ -310,6 +310,33 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
     assert ratios["t_same"].strip().startswith("1.00 ±") and ratios["t_doubled"].strip().startswith("1.00 ±")
 
 
+def test_protocol_test_rows_give_each_tests_verdict_on_eta_near_one(tmp_path):
+    """The third row of each test: its own verdict on η ≈ 1 by η_grid (= 2 − ν of the
+    same shells, Eq. of Sec. IV.C). Synthetic spectra of normal fluctuations (η_grid ≈ 2)
+    are contradicted; C steepened by k^-1 brings η_grid to 1 (supported); the paper's η
+    and the reference's verdict are in the measured column, as their own verdicts give."""
+    from analysis.summary import protocol_test_lines
+    from analysis.verdicts import exponent_near
+    from test_ensemble import spectra
+
+    samples = spectra(8, seed=5)
+    reference = synthetic_ensemble(tmp_path / "reference.nc", samples, list(range(1, 9)))
+    steep = synthetic_ensemble(tmp_path / "steep.nc", samples, list(range(1, 9)), steeper_by_k)
+    assert abs(reference.attrs["eta_grid"] - 2) < 0.3 and abs(steep.attrs["eta_grid"] - 1) < 0.3
+    lines = protocol_test_lines({"t_same": (reference, reference, "frictional_A", "spin_drag: False"),
+                                 "t_steep": (steep, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
+    rows = {re.search(r": (t_\w+), N = ", line).group(1): line for line in lines
+            if line.startswith("| η ≈ 1 with friction")}
+    assert set(rows) == {"t_same", "t_steep"}
+    assert "**contradicted**" in rows["t_same"] and "**supported**" in rows["t_steep"]
+    for name, ds in (("t_same", reference), ("t_steep", steep)):
+        a = ds.attrs
+        assert f"η_grid = {a['eta_grid']:.2f} [{a['eta_grid_low']:.2f}, {a['eta_grid_high']:.2f}]" in rows[name]
+        paper = exponent_near(dict(a), "eta", "η", 1.0, "")
+        assert f"the paper's η (V_P with k = 0): {paper.statistic}, {paper.verdict}" in rows[name]
+        assert f"frictional_A: η_grid = {reference.attrs['eta_grid']:.2f}" in rows[name]
+
+
 def test_protocol_test_rows_give_nu_of_c11_beside_nu_block(tmp_path):
     """A test whose C_ring_11 alone is steepened by k^-1 (what residual forces do, Eq. div,
     while the block does not see them): its nu_block row is supported (Δν_block = 0), its

@@ -192,6 +192,25 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
     return f"| {v.claim} | {v.statistic}; unpaired: {unpaired} | {v.test} | **{v.verdict}** | {v.reason} |"
 
 
+def _eta_near_one_row(claim: str, a: xr.Dataset, standard: tuple[str, xr.Dataset]) -> str:
+    """A claims row: the test ensemble's own verdict on the paper's η ≈ 1 (Fig. 6), by
+    η_grid as the main table decides it (analysis.verdicts.exponent_near), with the paper's
+    estimator (the log slope of V_P, its k = 0 term included) and its verdict, and the
+    reference's η_grid verdict, beside it: ``a`` the test's ensemble, ``standard`` the
+    (name, ensemble) of the condition it varies."""
+    reference, b = standard
+
+    def near_one(ds: xr.Dataset, name: str, symbol: str) -> Verdict:
+        return exponent_near(dict(ds.attrs), name, symbol, 1.0, claim)
+
+    v = near_one(a, "eta_grid", "η_grid")
+    paper = near_one(a, "eta", "η")
+    standard_verdict = near_one(b, "eta_grid", "η_grid")
+    statistic = (f"{v.statistic}; the paper's η (V_P with k = 0): {paper.statistic}, {paper.verdict}; "
+                 f"{reference}: {standard_verdict.statistic}, {standard_verdict.verdict}")
+    return f"| {v.claim} | {statistic} | {v.test} | **{v.verdict}** | {v.reason} |"
+
+
 def low_k_ratio(changed: xr.Dataset, reference: xr.Dataset, shells: int = 2) -> tuple[float, float]:
     """The mean C_ring_11 / <P>^2 over the lowest ``shells`` shells of ``changed`` over the
     same of ``reference`` [1], with its standard error (errors of the two independent
@@ -232,7 +251,9 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
              "stress as it is (Eq. hardy, without a kinetic part), their residual forces included; the "
              "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div). The block does not "
              "see residual forces, C̊₁₁ does: each test has a second row for ν of C̊₁₁, the paper's quantity, which "
-             "in balanced packings is one number with ν_block (Eq. mech).", "",
+             "in balanced packings is one number with ν_block (Eq. mech). A third row gives the test's own "
+             "verdict on η ≈ 1, by η_grid as above, with the paper's estimator (V_P with its k = 0 term, which "
+             "the spread of the samples' pressures raises) beside it.", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
     extra = ["", "| test | choice | N | ν_block | ν of C̊₁₁ | low-k C̊₁₁/⟨P⟩² over the reference's (shells 1–2) | "
              "residual-force term / C̊₁₁ (shells 1–2) | P spread | "
@@ -243,6 +264,8 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
             claim = f"{choice} {UNMOVED.format(quantity=quantity)}: {condition} against {reference}, N = {n}"
             lines.append(_nu_change_row(claim, "the choice", (condition, changed), (reference, standard),
                                         confidence, resamples, exponent))
+        lines.append(_eta_near_one_row(f"η ≈ 1 with friction (Fig. 6), with {choice}: {condition}, N = {n}",
+                                       changed, (reference, standard)))
         a = changed.attrs
         ratio, error = low_k_ratio(changed, standard)
         residual = float(np.mean(changed["C11_residual_force_shell"].values[:2]
