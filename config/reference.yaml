@@ -68,6 +68,14 @@ conditions:
   #    relaxations, tied to the compression's affine speed, is 3x stricter
   - {name: test_slow_compression, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 8,
      about: "a third of the compression rate", engine: {strain_rate: 1.6666666666666666e-4, max_cycles: 400}}
+  # 7. a follow-up of test 5, added after its result (nu rose by 0.20 [0.04, 0.37] from P = 10
+  #    to 100): a target pressure of 1000, whether nu keeps rising with P.  The paper's
+  #    L ~ 106 at N = 16000 means phi ~ 0.81, denser than frictional_A's 0.79, and a higher P
+  #    is one way to get there (P = 100 reached 0.795).  Seeds 1-16, fixed before any is
+  #    made (as tests 4 and 5 ended), none added after; the mean overlap, ~1.3 % of the
+  #    contact distance by P^(2/3) from P = 100's 0.27 %, is still a small strain
+  - {name: test_pressure_1000, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
+     about: "a target pressure of 1000", engine: {target_pressure: 1000.0, max_cycles: 400}}
 sizes: [1024, 2048, 16000]
 samples: [16, 16, 8]           # 8 at the paper's N = 16000: 1.3-2.5 h of both cores each
 results: results/reference
