@@ -56,12 +56,12 @@ conditions:
   #    Seeds 1-16, as test 5: with 8 its verdict was undecided at the edge, the paired change of
   #    nu -0.12 [-0.491, 0.19] with the end's Monte Carlo error 0.008 against the margin 0.5
   - {name: test_restitution_0_9, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
-     about: "a restitution of 0.90", engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
+     about: "a restitution of 0.90 (seeds 9-16 added after the first 8 were seen)", engine: {gamma_n: 4600.0, gamma_t: 4600.0, max_cycles: 400}}
   # 5. a higher target pressure (the paper gives none): 10x.  Seeds 1-16 (paired with all of
   #    frictional_A's): with 8 its change of nu was undecided, +0.22 [-0.12, 0.52] against the
   #    margin 0.5; 8 more cost ~45 min of a core
   - {name: test_pressure_100, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
-     about: "a target pressure of 100", engine: {target_pressure: 100.0, max_cycles: 400}}
+     about: "a target pressure of 100 (seeds 9-16 added after the first 8 were seen)", engine: {target_pressure: 100.0, max_cycles: 400}}
   # 6. a slower compression: a third of the reference's rate per unit time (the paper's rate
   #    per MD step at a larger timestep; its relaxations stay 50 time units at most).  A stage
   #    of 5e-3 strain then lasts 30 time units, and the rest criterion of the dilute
@@ -72,10 +72,11 @@ conditions:
   #    to 100): a target pressure of 1000, whether nu keeps rising with P.  The paper's
   #    L ~ 106 at N = 16000 means phi ~ 0.81, denser than frictional_A's 0.79, and a higher P
   #    is one way to get there (P = 100 reached 0.795).  Seeds 1-16, fixed before any is
-  #    made (as tests 4 and 5 ended), none added after; the mean overlap, ~1.3 % of the
-  #    contact distance by P^(2/3) from P = 100's 0.27 %, is still a small strain
+  #    made (as tests 4 and 5 ended), none added after; the mean overlap, predicted ~1.3 % of
+  #    the contact distance by P^(2/3) from P = 100's 0.27 % (measured: 1.15 %), is still a
+  #    small strain
   - {name: test_pressure_1000, mu: 1.0, model: A, protocol: standard, sizes: [2048], samples: 16,
-     about: "a target pressure of 1000", engine: {target_pressure: 1000.0, max_cycles: 400}}
+     about: "a target pressure of 1000 (a follow-up added after test_pressure_100's result)", engine: {target_pressure: 1000.0, max_cycles: 400}}
 sizes: [1024, 2048, 16000]
 samples: [16, 16, 8]           # 8 at the paper's N = 16000: 1.3-2.5 h of both cores each
 results: results/reference

@@ -311,10 +311,12 @@ def test_protocol_test_rows_pair_the_seeds_and_give_the_low_k_ratio(tmp_path):
 
 
 def test_protocol_test_rows_give_each_tests_verdict_on_eta_near_one(tmp_path):
-    """The third row of each test: its own verdict on η ≈ 1 by η_grid (= 2 − ν of the
-    same shells, Eq. of Sec. IV.C). Synthetic spectra of normal fluctuations (η_grid ≈ 2)
-    are contradicted; C steepened by k^-1 brings η_grid to 1 (supported); the paper's η
-    and the reference's verdict are in the measured column, as their own verdicts give."""
+    """The third row of each test, exactly one per test: its own verdict on η ≈ 1 by
+    η_grid (2 − ν_V of the power law that V_P's grid model fits over the R window).
+    Synthetic spectra of normal fluctuations (η_grid ≈ 2) are contradicted; C steepened
+    by k^-1 brings η_grid to 1 (supported); 3 samples are too few (undecided); the
+    paper's η and the reference's η_grid with its verdict (contradicted) are in the
+    measured column; an ensemble without the η attributes asks for a redraw."""
     from analysis.summary import protocol_test_lines
     from analysis.verdicts import exponent_near
     from test_ensemble import spectra
@@ -323,18 +325,33 @@ def test_protocol_test_rows_give_each_tests_verdict_on_eta_near_one(tmp_path):
     reference = synthetic_ensemble(tmp_path / "reference.nc", samples, list(range(1, 9)))
     steep = synthetic_ensemble(tmp_path / "steep.nc", samples, list(range(1, 9)), steeper_by_k)
     assert abs(reference.attrs["eta_grid"] - 2) < 0.3 and abs(steep.attrs["eta_grid"] - 1) < 0.3
+    few = synthetic_ensemble(tmp_path / "few.nc", samples, [1, 2, 3], steeper_by_k)
     lines = protocol_test_lines({"t_same": (reference, reference, "frictional_A", "spin_drag: False"),
-                                 "t_steep": (steep, reference, "frictional_A", "relaxation: fixed")}, 0.95, 200)
-    rows = {re.search(r": (t_\w+), N = ", line).group(1): line for line in lines
-            if line.startswith("| η ≈ 1 with friction")}
-    assert set(rows) == {"t_same", "t_steep"}
+                                 "t_steep": (steep, reference, "frictional_A", "relaxation: fixed"),
+                                 "t_few": (few, reference, "frictional_A", "target_pressure: 100")}, 0.95, 200)
+    eta_rows = [line for line in lines if line.startswith("| η ≈ 1 with friction")]
+    rows = {re.search(r": (t_\w+), N = ", line).group(1): line for line in eta_rows}
+    assert len(eta_rows) == 3 and set(rows) == {"t_same", "t_steep", "t_few"}
     assert "**contradicted**" in rows["t_same"] and "**supported**" in rows["t_steep"]
+    assert "**undecided**" in rows["t_few"] and "3 samples" in rows["t_few"]
+    assert all(f"frictional_A: η_grid = {reference.attrs['eta_grid']:.2f}" in row and
+               row.split("frictional_A: ")[1].split(" |")[0].endswith(", contradicted") for row in eta_rows)
     for name, ds in (("t_same", reference), ("t_steep", steep)):
         a = ds.attrs
         assert f"η_grid = {a['eta_grid']:.2f} [{a['eta_grid_low']:.2f}, {a['eta_grid_high']:.2f}]" in rows[name]
         paper = exponent_near(dict(a), "eta", "η", 1.0, "")
         assert f"the paper's η (V_P with k = 0): {paper.statistic}, {paper.verdict}" in rows[name]
-        assert f"frictional_A: η_grid = {reference.attrs['eta_grid']:.2f}" in rows[name]
+    stale = protocol_test_lines({"t_stale": (reference, _without_attrs(reference, "eta"), "frictional_A",
+                                             "relaxation: fixed")}, 0.95, 50)
+    assert any(line.startswith("| η ≈ 1 with friction") and "lacks eta (made by an older analysis)" in line
+               for line in stale)
+
+
+def _without_attrs(ds: xr.Dataset, *names: str) -> xr.Dataset:
+    """A copy of ``ds`` without the attributes ``names`` (an ensemble of an older analysis)."""
+    out = ds.copy()
+    out.attrs = {key: value for key, value in ds.attrs.items() if key not in names}
+    return out
 
 
 def test_protocol_test_rows_give_nu_of_c11_beside_nu_block(tmp_path):

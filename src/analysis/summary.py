@@ -199,6 +199,9 @@ def _eta_near_one_row(claim: str, a: xr.Dataset, standard: tuple[str, xr.Dataset
     reference's η_grid verdict, beside it: ``a`` the test's ensemble, ``standard`` the
     (name, ensemble) of the condition it varies."""
     reference, b = standard
+    missing = sorted({name for ds in (a, b) for name in ("eta", "eta_grid") if name not in ds.attrs})
+    if missing:
+        return f"| {claim} | an ensemble lacks {', '.join(missing)} (made by an older analysis): redraw it | — | — | — |"
 
     def near_one(ds: xr.Dataset, name: str, symbol: str) -> Verdict:
         return exponent_near(dict(ds.attrs), name, symbol, 1.0, claim)
@@ -237,7 +240,7 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
     spread of the samples' pressures and the balance of the test ensemble beside it; then
     the same for nu of C_ring_11, the paper's own quantity and the one residual forces
     steepen (Eq. div), which the block does not see (one number with nu_block in balanced
-    packings, Eq. mech)."""
+    packings, Eq. mech); then the test's own verdict on the paper's eta ~ 1 (Fig. 6)."""
     lines = ["", "## What could make ν ≈ 1: the protocol's unstated choices", "",
              "Each test changes one choice the paper leaves open and is seed-paired with the condition it "
              "varies (the same seeds: the same start states, unless the test changes the start). A verdict "
@@ -252,8 +255,10 @@ def protocol_test_lines(tests: dict[str, tuple[xr.Dataset, xr.Dataset, str, str]
              "residual-force column gives the part of C̊₁₁ those forces make, from Eq. (div). The block does not "
              "see residual forces, C̊₁₁ does: each test has a second row for ν of C̊₁₁, the paper's quantity, which "
              "in balanced packings is one number with ν_block (Eq. mech). A third row gives the test's own "
-             "verdict on η ≈ 1, by η_grid as above, with the paper's estimator (V_P with its k = 0 term, which "
-             "the spread of the samples' pressures raises) beside it.", "",
+             "verdict on the paper's η ≈ 1, by η_grid as in the main table: there 'supported' says the choice "
+             "brings the paper's anomaly of η, 'contradicted' that it does not. Beside it is the paper's "
+             "estimator (the log slope of V_P with its k = 0 term, a floor that the spread of the samples' "
+             "pressures raises, which lowers η).", "",
              "| claim | measured | test | verdict | reason |", "|---|---|---|---|---|"]
     extra = ["", "| test | choice | N | ν_block | ν of C̊₁₁ | low-k C̊₁₁/⟨P⟩² over the reference's (shells 1–2) | "
              "residual-force term / C̊₁₁ (shells 1–2) | P spread | "
