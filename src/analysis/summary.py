@@ -170,6 +170,12 @@ def rolling_sensitivity_lines(sensitivity: dict[str, tuple[xr.Dataset, xr.Datase
     return lines
 
 
+def _redraw_row(claim: str, lacking: str) -> str:
+    """A claims row without a verdict: an ensemble lacks ``lacking`` (made by an older
+    analysis)."""
+    return f"| {claim} | an ensemble lacks {lacking} (made by an older analysis): redraw it | — | — | — |"
+
+
 def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], standard: tuple[str, xr.Dataset],
                    confidence: float, resamples: int, exponent: str = "nu_block") -> str:
     """A claims row: ``subject`` does not move ``exponent`` (nu_block or nu,
@@ -180,7 +186,7 @@ def _nu_change_row(claim: str, subject: str, changed: tuple[str, xr.Dataset], st
     (condition, a), (reference, b) = changed, standard
     rows, _, symbol = PAIRED_ROWS[exponent]
     if rows not in a or rows not in b:
-        return f"| {claim} | an ensemble lacks `{rows}` (made by an older analysis): redraw it | — | — | — |"
+        return _redraw_row(claim, f"`{rows}`")
     contrast = paired_nu_difference(a, b, confidence, resamples, exponent)
     if contrast is None:
         return f"| {claim} | no seed the two ensembles share | — | — | — |"
@@ -201,7 +207,7 @@ def _eta_near_one_row(claim: str, a: xr.Dataset, standard: tuple[str, xr.Dataset
     reference, b = standard
     missing = sorted({name for ds in (a, b) for name in ("eta", "eta_grid") if name not in ds.attrs})
     if missing:
-        return f"| {claim} | an ensemble lacks {', '.join(missing)} (made by an older analysis): redraw it | — | — | — |"
+        return _redraw_row(claim, ", ".join(missing))
 
     def near_one(ds: xr.Dataset, name: str, symbol: str) -> Verdict:
         return exponent_near(dict(ds.attrs), name, symbol, 1.0, claim)
